@@ -1,0 +1,52 @@
+#include <iostream>
+
+#include "cli/Commands.hpp"
+#include "cli/PhysicalInput.hpp"
+#include "cli/Serialize.hpp"
+#include "common/AtomicFile.hpp"
+#include "common/Format.hpp"
+#include "shooting/ShootingSolver.hpp"
+
+namespace helicoseir::cli {
+
+namespace {
+struct SolveOptions {
+  PhysicalInput input;
+  int mode = 1;
+  bool json = false;
+  std::string shape_file;
+  int samples = 201;
+};
+
+int run_solve(const SolveOptions& o) {
+  const double alpha = o.input.resolved_alpha();
+  const shooting::ShootingSolver solver;
+  const shooting::Equilibrium e = solver.solve(alpha, o.mode, o.samples);
+  if (!o.shape_file.empty()) {
+    write_file_atomically(o.shape_file, [&](std::ostream& out) { write_shape_csv(out, e); });
+  }
+  nlohmann::ordered_json j = to_json(e);
+  if (o.input.si_given()) j["si"] = to_si_json(e, o.input.scales);
+  if (o.json) {
+    std::cout << dump(j);
+  } else {
+    for (const auto& [key, value] : j.items()) std::cout << key << " = " << value << '\n';
+  }
+  return 0;
+}
+}  // namespace
+
+void register_solve(CLI::App& app, Action& action) {
+  auto options = std::make_shared<SolveOptions>();
+  auto* cmd = app.add_subcommand("solve", "One relative equilibrium of the planar helicoseir by shooting");
+  options->input.add_options(cmd);
+  cmd->add_option("--mode", options->mode, "mode n >= 1 (y has n-1 sign changes); needs alpha > alpha_n")
+      ->check(CLI::Range(1, 1000000));
+  cmd->add_flag("--json", options->json, "print one JSON object (dimensionless values, SI under \"si\")");
+  cmd->add_option("--shape", options->shape_file, "write the shape as CSV: s,x,y (per l), phi (rad), tension (per mu g l)");
+  cmd->add_option("--samples", options->samples, "shape points equally spaced in s, 2 to 100000")
+      ->check(CLI::Range(2, 100000));
+  cmd->callback([options, &action] { action = [options] { return run_solve(*options); }; });
+}
+
+}  // namespace helicoseir::cli

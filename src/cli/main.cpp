@@ -1,0 +1,37 @@
+// helicoseir: continuation and bifurcation analysis of the rotating heavy chain.
+#include <iostream>
+
+#include "cli/Commands.hpp"
+#include "common/Errors.hpp"
+
+int main(int argc, char** argv) {
+  using namespace helicoseir;
+  CLI::App app{"helicoseir: equilibria, bifurcations, stability and dynamics of the rotating heavy chain "
+               "(Yoo, Dmitrochenko, Pogorelov). Dimensionless alpha = omega^2 l / g or SI input."};
+  app.set_version_flag("--version", std::string("helicoseir ") + HELICOSEIR_VERSION);
+  app.require_subcommand(1);
+  cli::Action action;
+  cli::register_critical(app, action);
+  cli::register_solve(app, action);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "helicoseir: " << e.what() << " (see --help)\n";
+    return kExitInputError;
+  }
+  try {
+    return action ? action() : kExitInputError;
+  } catch (const InputError& e) {
+    std::cerr << "helicoseir: " << e.what() << '\n';
+    return kExitInputError;
+  } catch (const ConvergenceError& e) {
+    std::cerr << "helicoseir: " << e.what() << '\n';
+    return kExitConvergenceError;
+  }
+}

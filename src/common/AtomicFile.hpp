@@ -1,0 +1,18 @@
+#pragma once
+// Output files appear whole or not at all: content goes to a temporary name in the target folder and is
+// renamed over the target only once it is complete, so an interrupted run never leaves a half file.
+#include <filesystem>
+#include <functional>
+#include <ostream>
+#include <string>
+
+namespace helicoseir {
+
+// Writes `path` through `fill`; throws InputError when the folder is not writable.
+void write_file_atomically(const std::filesystem::path& path, const std::function<void(std::ostream&)>& fill);
+void write_file_atomically(const std::filesystem::path& path, const std::string& content);
+
+// Creates `dir` if needed and proves it writable before any work starts.
+void ensure_writable_directory(const std::filesystem::path& dir);
+
+}  // namespace helicoseir

@@ -1,0 +1,31 @@
+#pragma once
+// A figure is its data plus a gnuplot script; both are written beside the rendered PNG and SVG so that
+// users can restyle it (`gnuplot NAME.gp` after choosing a terminal). Rendering goes through
+// gnuplot-iostream; every file is written atomically.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace helicoseir::output {
+
+struct DataFile {
+  std::string name;     // file name inside the output folder, e.g. "diagram_branches.csv"
+  std::string content;  // CSV with a header line
+};
+
+struct Figure {
+  std::string name;             // base name: NAME.gp, NAME.png, NAME.svg
+  std::string script;           // gnuplot commands that plot, data files referenced by their names
+  std::vector<DataFile> data;   // written before the script is run
+  int width = 1000;             // pixels (PNG) or points (SVG)
+  int height = 700;
+};
+
+// Common style: CSV input with a header line, sans font, grid.
+std::string figure_preamble();
+
+// Writes the data files and NAME.gp into `dir`, then NAME.png and NAME.svg when gnuplot is available.
+// Returns false (and writes only data and script) when gnuplot is missing or fails.
+bool render(const std::filesystem::path& dir, const Figure& figure);
+
+}  // namespace helicoseir::output

@@ -1,0 +1,80 @@
+#pragma once
+// Shooting for the planar helicoseir (paper eq. 10) in the free-end coordinate z = 1 - s/l:
+//   z tau'' + 2 tau' + alpha f(tau) = 0,  f(tau) = tau / sqrt(1 + tau^2),  tau(z) = tan(phi(s)).
+// The integration starts at the regular-singular free end from FreeEndSeries, carries the variational
+// equations for d/d(tau0, alpha), and ends at the top with the residual R = tau(1) + tau'(1) = alpha y(top).
+// Equilibria are the zeros of R(tau0, alpha). All quantities are dimensionless (l = g = 1).
+#include <vector>
+
+namespace helicoseir::shooting {
+
+struct ShootingOptions {
+  double relative_tolerance = 1e-13;  // Runge-Kutta-Fehlberg 7(8) error control
+  int series_order = 14;              // terms of the free-end series
+  double series_start = 1e-2;         // z0 = series_start / (1 + alpha)
+  int max_newton_iterations = 40;
+};
+
+// One shot: residual, its exact derivatives, and the shape's node count.
+struct Shot {
+  double tau0 = 0.0;
+  double alpha = 0.0;
+  double residual = 0.0;        // R = tau(1) + tau'(1)
+  double d_tau0 = 0.0;          // dR/dtau0
+  double d_alpha = 0.0;         // dR/dalpha
+  int interior_sign_changes = 0;  // sign changes of y on the open interval (top excluded)
+  int steps = 0;
+};
+
+struct ShapeSample {
+  double s;        // arc length from the top, / l
+  double x;        // depth below the top, / l
+  double y;        // signed distance from the axis, / l
+  double phi;      // slope angle from the vertical, rad
+  double tension;  // / (mu g l)
+};
+
+struct Equilibrium {
+  double alpha = 0.0;
+  int mode = 0;               // 1 + interior sign changes of y (0: vertical state)
+  double tau_free = 0.0;      // tan of the free-end slope
+  double y_free = 0.0;        // free-end radius / l
+  double x_free = 0.0;        // free-end depth / l
+  double t_top = 0.0;         // tan of the top slope
+  double phi_top_deg = 0.0;   // top slope angle, degrees
+  double top_tension = 0.0;   // / (mu g l)
+  double residual = 0.0;      // R at the solution
+  int newton_iterations = 0;
+  std::vector<ShapeSample> shape;
+};
+
+class ShootingSolver {
+ public:
+  explicit ShootingSolver(ShootingOptions options = {});
+
+  const ShootingOptions& options() const { return options_; }
+
+  // Integrates from the free end to the top.
+  Shot shoot(double tau0, double alpha) const;
+
+  // Newton on the deflated residual R / tau0 from a starting guess (the vertical root is excluded).
+  // Throws ConvergenceError with a diagnosis if it does not converge.
+  Equilibrium refine(double alpha, double tau0_guess, int samples = 201) const;
+
+  // The mode-n equilibrium at alpha > alpha_n from scratch: a bracketing scan in the free-end radius,
+  // then Newton. Throws InputError when the mode does not exist at alpha.
+  Equilibrium solve(double alpha, int mode, int samples = 201) const;
+
+  // Every non-trivial equilibrium with y_free > 0 at alpha, found by the bracketing scan.
+  std::vector<Equilibrium> all_equilibria(double alpha, int samples = 201) const;
+
+  // The equilibrium quantities and shape sampled at `samples` points equally spaced in s.
+  Equilibrium describe(double tau0, double alpha, int samples) const;
+
+ private:
+  std::vector<double> scan_roots(double alpha) const;
+  double bracketed_root(double alpha, double y_lo, double y_hi) const;
+  ShootingOptions options_;
+};
+
+}  // namespace helicoseir::shooting
