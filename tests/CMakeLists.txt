@@ -3,7 +3,7 @@ include(GoogleTest)
 function(helicoseir_add_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE helicoseir_lib GTest::gtest_main)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 

@@ -51,19 +51,23 @@ auto make_stepper(const ShootingOptions& o, double tau0) {
   return odeint::make_controlled(abs_tol, o.relative_tolerance, odeint::runge_kutta_fehlberg78<State>());
 }
 
-// Counts sign changes of alpha*y = tau + z tau' strictly inside (0, 1).
+// Counts sign changes of alpha*y = tau + z tau' at the integrator's steps, before and at the top.
 struct NodeCounter {
   int changes = 0;
+  int changes_to_top = 0;
   int steps = 0;
   double last = 0.0;
   void observe(const State& x, double z) {
     ++steps;
-    if (z >= 1.0) return;
     const double ay = x[0] + z * x[1];
-    if (ay != 0.0) {
-      if (last != 0.0 && (ay > 0.0) != (last > 0.0)) ++changes;
-      last = ay;
+    if (ay == 0.0) return;
+    const bool change = last != 0.0 && (ay > 0.0) != (last > 0.0);
+    if (z >= 1.0) {
+      changes_to_top = changes + (change ? 1 : 0);
+      return;
     }
+    if (change) ++changes;
+    last = ay;
   }
 };
 
@@ -86,6 +90,7 @@ Shot ShootingSolver::shoot(double tau0, double alpha) const {
   shot.d_tau0 = x[2] + x[3];
   shot.d_alpha = x[4] + x[5];
   shot.interior_sign_changes = counter.changes;
+  shot.zeros_to_top = counter.changes_to_top;
   shot.steps = counter.steps;
   return shot;
 }
@@ -145,38 +150,20 @@ Deflated deflate(const Shot& shot) {
           shot.interior_sign_changes};
 }
 
-// Free-end radii at which the scan samples G: geometric towards the branch points, uniform beyond.
-std::vector<double> scan_grid(int refinement) {
-  std::vector<double> grid;
-  const int geometric = 12 * refinement;
-  const int uniform = 100 * refinement;
-  for (int i = 0; i < geometric; ++i) grid.push_back(1e-9 * std::pow(1e7, double(i) / geometric));
-  for (int i = 0; i < uniform; ++i) grid.push_back(1e-2 + (1.0 - 1e-2 - 1e-9) * i / (uniform - 1));
-  return grid;
-}
-
 }  // namespace
 
-std::vector<double> ShootingSolver::scan_roots(double alpha) const {
-  const int expected = linear::modes_below(alpha);
-  std::vector<double> roots;
-  for (int refinement = 1; refinement <= 16; refinement *= 2) {
-    roots.clear();
-    const std::vector<double> grid = scan_grid(refinement);
-    double previous_y = 0.0;
-    double previous_g = 0.0;
-    for (std::size_t i = 0; i < grid.size(); ++i) {
-      const double g = deflate(shoot(alpha * grid[i], alpha)).value;
-      if (i > 0 && (g > 0.0) != (previous_g > 0.0)) roots.push_back(bracketed_root(alpha, previous_y, grid[i]));
-      previous_y = grid[i];
-      previous_g = g;
-    }
-    if (static_cast<int>(roots.size()) == expected) return roots;
+double ShootingSolver::mode_root(double alpha, int mode) const {
+  // The count is >= mode for the smallest amplitudes (linear theory) and 0 for a nearly horizontal end.
+  double lo = 1e-12, hi = 1.0 - 1e-12;
+  if (shoot(alpha * hi, alpha).zeros_to_top >= mode) {
+    throw ConvergenceError("no mode-" + std::to_string(mode) + " bracket at alpha = " + std::to_string(alpha) +
+                           ": the free-end slope range is exhausted; try a tighter tolerance");
   }
-  std::ostringstream msg;
-  msg << "the bracketing scan at alpha = " << alpha << " found " << roots.size() << " of the " << expected
-      << " equilibria Kolodner's theorem predicts; try a tighter --rtol";
-  throw ConvergenceError(msg.str());
+  while (hi - lo > 1e-3 * hi) {
+    const double mid = 0.5 * (lo + hi);
+    (shoot(alpha * mid, alpha).zeros_to_top >= mode ? lo : hi) = mid;
+  }
+  return bracketed_root(alpha, lo, hi);
 }
 
 double ShootingSolver::bracketed_root(double alpha, double y_lo, double y_hi) const {
@@ -223,7 +210,8 @@ Equilibrium ShootingSolver::refine(double alpha, double tau0_guess, int samples)
 std::vector<Equilibrium> ShootingSolver::all_equilibria(double alpha, int samples) const {
   if (!(alpha > 0.0)) throw InputError("alpha must be > 0 (got " + std::to_string(alpha) + ")");
   std::vector<Equilibrium> result;
-  for (const double tau0 : scan_roots(alpha)) result.push_back(describe(tau0, alpha, samples));
+  const int modes = linear::modes_below(alpha);
+  for (int n = 1; n <= modes; ++n) result.push_back(describe(mode_root(alpha, n), alpha, samples));
   return result;
 }
 
@@ -238,11 +226,13 @@ Equilibrium ShootingSolver::solve(double alpha, int mode, int samples) const {
         << " = " << critical;
     throw InputError(msg.str());
   }
-  for (const double tau0 : scan_roots(alpha)) {
-    if (shoot(tau0, alpha).interior_sign_changes + 1 == mode) return describe(tau0, alpha, samples);
+  const double tau0 = mode_root(alpha, mode);
+  const int found = shoot(tau0, alpha).interior_sign_changes + 1;
+  if (found != mode) {
+    throw ConvergenceError("the mode-" + std::to_string(mode) + " bracket at alpha = " + std::to_string(alpha) +
+                           " converged to a mode-" + std::to_string(found) + " shape; try a tighter tolerance");
   }
-  throw ConvergenceError("the scan at alpha = " + std::to_string(alpha) + " found no mode-" +
-                         std::to_string(mode) + " equilibrium");
+  return describe(tau0, alpha, samples);
 }
 
 }  // namespace helicoseir::shooting

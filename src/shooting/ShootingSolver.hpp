@@ -22,7 +22,8 @@ struct Shot {
   double residual = 0.0;        // R = tau(1) + tau'(1)
   double d_tau0 = 0.0;          // dR/dtau0
   double d_alpha = 0.0;         // dR/dalpha
-  int interior_sign_changes = 0;  // sign changes of y on the open interval (top excluded)
+  int interior_sign_changes = 0;  // sign changes of y before the top: the mode - 1 at an equilibrium
+  int zeros_to_top = 0;           // zeros of y on (0, 1], top included: drops by one at each equilibrium
   int steps = 0;
 };
 
@@ -61,18 +62,20 @@ class ShootingSolver {
   // Throws ConvergenceError with a diagnosis if it does not converge.
   Equilibrium refine(double alpha, double tau0_guess, int samples = 201) const;
 
-  // The mode-n equilibrium at alpha > alpha_n from scratch: a bracketing scan in the free-end radius,
-  // then Newton. Throws InputError when the mode does not exist at alpha.
+  // The mode-n equilibrium at alpha > alpha_n from scratch. Zeros of y enter through the top one at a
+  // time, exactly at the equilibria, so the mode-n root is where zeros_to_top drops from n to n - 1:
+  // bisection on that count in the free-end radius brackets it, safeguarded Newton finishes it.
+  // Throws InputError when the mode does not exist at alpha.
   Equilibrium solve(double alpha, int mode, int samples = 201) const;
 
-  // Every non-trivial equilibrium with y_free > 0 at alpha, found by the bracketing scan.
+  // Every non-trivial equilibrium with y_free > 0 at alpha (modes 1 to the number of alpha_n < alpha).
   std::vector<Equilibrium> all_equilibria(double alpha, int samples = 201) const;
 
   // The equilibrium quantities and shape sampled at `samples` points equally spaced in s.
   Equilibrium describe(double tau0, double alpha, int samples) const;
 
  private:
-  std::vector<double> scan_roots(double alpha) const;
+  double mode_root(double alpha, int mode) const;
   double bracketed_root(double alpha, double y_lo, double y_hi) const;
   ShootingOptions options_;
 };

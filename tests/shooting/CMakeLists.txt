@@ -1,0 +1,2 @@
+helicoseir_add_test(test_shooting FreeEndSeriesTest.cpp ShootingSolverTest.cpp EquilibriumChecksTest.cpp)
+target_link_libraries(test_shooting PRIVATE GSL::gsl)
