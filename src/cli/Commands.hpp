@@ -11,5 +11,8 @@ using Action = std::function<int()>;
 
 void register_critical(CLI::App& app, Action& action);
 void register_solve(CLI::App& app, Action& action);
+void register_diagram(CLI::App& app, Action& action);
+void register_compare(CLI::App& app, Action& action);
+void register_reproduce(CLI::App& app, Action& action);
 
 }  // namespace helicoseir::cli

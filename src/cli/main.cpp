@@ -13,6 +13,8 @@ int main(int argc, char** argv) {
   cli::Action action;
   cli::register_critical(app, action);
   cli::register_solve(app, action);
+  cli::register_diagram(app, action);
+  cli::register_reproduce(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -44,12 +44,15 @@ State series_state(const FreeEndSeries& series, double z) {
           s.tau.derivatives()[1], s.slope.derivatives()[1], s.depth};
 }
 
-auto make_stepper(const ShootingOptions& o, double tau0) {
+auto make_stepper(double relative_tolerance, double tau0) {
   // Absolute tolerance scaled by the amplitude: the equation is odd in tau, so tiny shapes are solved
   // with the same relative accuracy as large ones.
-  const double abs_tol = o.relative_tolerance * std::max(std::abs(tau0), 1e-30);
-  return odeint::make_controlled(abs_tol, o.relative_tolerance, odeint::runge_kutta_fehlberg78<State>());
+  const double abs_tol = relative_tolerance * std::max(std::abs(tau0), 1e-30);
+  return odeint::make_controlled(abs_tol, relative_tolerance, odeint::runge_kutta_fehlberg78<State>());
 }
+
+// Node counts only need the sign of y away from the top: a loose tolerance is enough for bracketing.
+constexpr double kBracketingTolerance = 1e-9;
 
 // Counts sign changes of alpha*y = tau + z tau' at the integrator's steps, before and at the top.
 struct NodeCounter {
@@ -76,12 +79,16 @@ struct NodeCounter {
 ShootingSolver::ShootingSolver(ShootingOptions options) : options_(options) {}
 
 Shot ShootingSolver::shoot(double tau0, double alpha) const {
+  return shoot_to_tolerance(tau0, alpha, options_.relative_tolerance);
+}
+
+Shot ShootingSolver::shoot_to_tolerance(double tau0, double alpha, double relative_tolerance) const {
   const double z0 = start_point(options_, alpha);
   const FreeEndSeries series(tau0, alpha, options_.series_order);
   State x = series_state(series, z0);
   NodeCounter counter;
   counter.observe(x, z0);
-  odeint::integrate_adaptive(make_stepper(options_, tau0), ConfigurationEquation{alpha}, x, z0, 1.0, z0,
+  odeint::integrate_adaptive(make_stepper(relative_tolerance, tau0), ConfigurationEquation{alpha}, x, z0, 1.0, z0,
                              [&](const State& s, double z) { counter.observe(s, z); });
   Shot shot;
   shot.tau0 = tau0;
@@ -110,7 +117,7 @@ Equilibrium ShootingSolver::describe(double tau0, double alpha, int samples) con
   }
   State x = series_state(series, z0);
   std::size_t next = samples - (times.size() - 1);  // first sample beyond the series disc
-  odeint::integrate_times(make_stepper(options_, tau0), ConfigurationEquation{alpha}, x, times.begin(),
+  odeint::integrate_times(make_stepper(options_.relative_tolerance, tau0), ConfigurationEquation{alpha}, x, times.begin(),
                           times.end(), z0, [&](const State& s, double t) {
                             if (t > z0) states[next++] = s;
                           });
@@ -155,13 +162,21 @@ Deflated deflate(const Shot& shot) {
 double ShootingSolver::mode_root(double alpha, int mode) const {
   // The count is >= mode for the smallest amplitudes (linear theory) and 0 for a nearly horizontal end.
   double lo = 1e-12, hi = 1.0 - 1e-12;
-  if (shoot(alpha * hi, alpha).zeros_to_top >= mode) {
+  const auto zeros = [&](double y) { return shoot_to_tolerance(alpha * y, alpha, kBracketingTolerance).zeros_to_top; };
+  if (zeros(lo) < mode) {
+    std::ostringstream msg;
+    msg.precision(15);
+    msg << "alpha = " << alpha << " is too close to alpha_" << mode << " = " << linear::critical_alpha(mode)
+        << ": the mode-" << mode << " amplitude is below the smallest resolvable free-end radius 1e-12";
+    throw ConvergenceError(msg.str());
+  }
+  if (zeros(hi) >= mode) {
     throw ConvergenceError("no mode-" + std::to_string(mode) + " bracket at alpha = " + std::to_string(alpha) +
                            ": the free-end slope range is exhausted; try a tighter tolerance");
   }
-  while (hi - lo > 1e-3 * hi) {
+  while (hi - lo > 0.05 * hi) {
     const double mid = 0.5 * (lo + hi);
-    (shoot(alpha * mid, alpha).zeros_to_top >= mode ? lo : hi) = mid;
+    (zeros(mid) >= mode ? lo : hi) = mid;
   }
   return bracketed_root(alpha, lo, hi);
 }
@@ -169,7 +184,7 @@ double ShootingSolver::mode_root(double alpha, int mode) const {
 double ShootingSolver::bracketed_root(double alpha, double y_lo, double y_hi) const {
   // Newton on G in tau0, kept inside the bracket by bisection (rtsafe).
   double lo = alpha * y_lo, hi = alpha * y_hi;
-  const bool rising = deflate(shoot(lo, alpha)).value < 0.0;
+  const bool rising = deflate(shoot_to_tolerance(lo, alpha, kBracketingTolerance)).value < 0.0;
   double t = 0.5 * (lo + hi);
   for (int it = 0; it < 200; ++it) {
     const Deflated g = deflate(shoot(t, alpha));
@@ -195,7 +210,8 @@ Equilibrium ShootingSolver::refine(double alpha, double tau0_guess, int samples)
     t += step;
     history << " " << std::abs(g.value);
     if (std::abs(step) <= 1e-12 * std::abs(t)) {
-      t += -deflate(shoot(t, alpha)).value / deflate(shoot(t, alpha)).slope;
+      const Deflated last = deflate(shoot(t, alpha));
+      t -= last.value / last.slope;
       Equilibrium e = describe(t, alpha, samples);
       e.newton_iterations = it + 1;
       return e;
@@ -226,13 +242,12 @@ Equilibrium ShootingSolver::solve(double alpha, int mode, int samples) const {
         << " = " << critical;
     throw InputError(msg.str());
   }
-  const double tau0 = mode_root(alpha, mode);
-  const int found = shoot(tau0, alpha).interior_sign_changes + 1;
-  if (found != mode) {
+  Equilibrium e = describe(mode_root(alpha, mode), alpha, samples);
+  if (e.mode != mode) {
     throw ConvergenceError("the mode-" + std::to_string(mode) + " bracket at alpha = " + std::to_string(alpha) +
-                           " converged to a mode-" + std::to_string(found) + " shape; try a tighter tolerance");
+                           " converged to a mode-" + std::to_string(e.mode) + " shape; try a tighter tolerance");
   }
-  return describe(tau0, alpha, samples);
+  return e;
 }
 
 }  // namespace helicoseir::shooting

@@ -75,6 +75,7 @@ class ShootingSolver {
   Equilibrium describe(double tau0, double alpha, int samples) const;
 
  private:
+  Shot shoot_to_tolerance(double tau0, double alpha, double relative_tolerance) const;
   double mode_root(double alpha, int mode) const;
   double bracketed_root(double alpha, double y_lo, double y_hi) const;
   ShootingOptions options_;
