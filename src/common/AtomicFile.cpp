@@ -1,6 +1,9 @@
 #include "common/AtomicFile.hpp"
 
+#include <csignal>
+#include <cstring>
 #include <fstream>
+#include <mutex>
 #include <system_error>
 #include <unistd.h>
 
@@ -10,6 +13,7 @@ namespace helicoseir {
 namespace fs = std::filesystem;
 
 namespace {
+
 fs::path temporary_sibling(const fs::path& path) {
   std::string name = ".";
   name += path.filename().string();
@@ -17,27 +21,62 @@ fs::path temporary_sibling(const fs::path& path) {
   name += std::to_string(::getpid());
   return path.parent_path() / name;
 }
+
+// The temporary being written, for the signal handler: Ctrl-C removes it and leaves the previous
+// version of the target untouched.
+char g_in_flight[4096];
+volatile std::sig_atomic_t g_has_in_flight = 0;
+
+extern "C" void remove_in_flight_and_reraise(int signal) {
+  if (g_has_in_flight) ::unlink(g_in_flight);
+  std::signal(signal, SIG_DFL);
+  std::raise(signal);
+}
+
+void install_interrupt_handlers() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    std::signal(SIGINT, remove_in_flight_and_reraise);
+    std::signal(SIGTERM, remove_in_flight_and_reraise);
+  });
+}
+
 }  // namespace
 
+TemporaryFile::TemporaryFile(const fs::path& target) : target_(target), path_(temporary_sibling(target)) {
+  install_interrupt_handlers();
+  const std::string text = path_.string();
+  if (text.size() < sizeof g_in_flight) {
+    std::memcpy(g_in_flight, text.c_str(), text.size() + 1);
+    g_has_in_flight = 1;
+  }
+}
+
+TemporaryFile::~TemporaryFile() {
+  g_has_in_flight = 0;
+  if (!committed_) {
+    std::error_code ignored;
+    fs::remove(path_, ignored);
+  }
+}
+
+void TemporaryFile::commit() {
+  std::error_code ec;
+  fs::rename(path_, target_, ec);
+  if (ec) throw InputError("cannot replace '" + target_.string() + "': " + ec.message());
+  committed_ = true;
+}
+
 void write_file_atomically(const fs::path& path, const std::function<void(std::ostream&)>& fill) {
-  const fs::path tmp = temporary_sibling(path);
+  TemporaryFile tmp(path);
   {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    std::ofstream out(tmp.path(), std::ios::binary | std::ios::trunc);
     if (!out) throw InputError("cannot write '" + path.string() + "': the folder is not writable");
     fill(out);
     out.flush();
-    if (!out) {
-      std::error_code ignored;
-      fs::remove(tmp, ignored);
-      throw InputError("writing '" + path.string() + "' failed (disk full?)");
-    }
+    if (!out) throw InputError("writing '" + path.string() + "' failed (disk full?)");
   }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw InputError("cannot replace '" + path.string() + "': " + ec.message());
-  }
+  tmp.commit();
 }
 
 void write_file_atomically(const fs::path& path, const std::string& content) {

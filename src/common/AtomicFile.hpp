@@ -8,6 +8,23 @@
 
 namespace helicoseir {
 
+// A temporary sibling of `target` (same folder, so the rename is atomic). It is removed on destruction or
+// Ctrl-C unless commit() renamed it over the target.
+class TemporaryFile {
+ public:
+  explicit TemporaryFile(const std::filesystem::path& target);
+  ~TemporaryFile();
+  TemporaryFile(const TemporaryFile&) = delete;
+  TemporaryFile& operator=(const TemporaryFile&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+  void commit();
+
+ private:
+  std::filesystem::path target_;
+  std::filesystem::path path_;
+  bool committed_ = false;
+};
+
 // Writes `path` through `fill`; throws InputError when the folder is not writable.
 void write_file_atomically(const std::filesystem::path& path, const std::function<void(std::ostream&)>& fill);
 void write_file_atomically(const std::filesystem::path& path, const std::string& content);

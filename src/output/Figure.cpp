@@ -2,7 +2,6 @@
 
 #include <cstdlib>
 #include <gnuplot-iostream.h>
-#include <unistd.h>
 
 #include "common/AtomicFile.hpp"
 
@@ -22,23 +21,19 @@ bool gnuplot_available() { return std::system("command -v gnuplot >/dev/null 2>&
 
 // Renders the script into `target` through a temporary file, renamed only if gnuplot produced it.
 bool render_one(const fs::path& dir, const Figure& f, const std::string& terminal, const std::string& ext) {
-  const fs::path target = dir / (f.name + ext);
-  const fs::path tmp = dir / ("." + f.name + ext + ".tmp." + std::to_string(::getpid()));
+  TemporaryFile tmp(dir / (f.name + ext));
   {
     Gnuplot gp("gnuplot 1>&2");
     gp << "cd '" << dir.string() << "'\n"
        << "set terminal " << terminal << " size " << f.width << "," << f.height << "\n"
-       << "set output '" << tmp.filename().string() << "'\n"
+       << "set output '" << tmp.path().filename().string() << "'\n"
        << "load '" << f.name << ".gp'\n"
        << "set output\n";
   }
   std::error_code ec;
-  if (!fs::exists(tmp) || fs::file_size(tmp, ec) == 0) {
-    fs::remove(tmp, ec);
-    return false;
-  }
-  fs::rename(tmp, target, ec);
-  return !ec;
+  if (!fs::exists(tmp.path()) || fs::file_size(tmp.path(), ec) == 0) return false;
+  tmp.commit();
+  return true;
 }
 
 }  // namespace

@@ -43,6 +43,7 @@ TEST(AtomicFile, FailureKeepsThePreviousFile) {
                                      }),
                std::runtime_error);
   EXPECT_EQ(read(dir / "a.csv"), "old\n");
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1) << "temporary left behind";
   fs::remove_all(dir);
 }
 
