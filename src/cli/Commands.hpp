@@ -14,5 +14,7 @@ void register_solve(CLI::App& app, Action& action);
 void register_diagram(CLI::App& app, Action& action);
 void register_compare(CLI::App& app, Action& action);
 void register_reproduce(CLI::App& app, Action& action);
+void register_simulate(CLI::App& app, Action& action);
+void register_stability(CLI::App& app, Action& action);
 
 }  // namespace helicoseir::cli

@@ -13,7 +13,10 @@ int main(int argc, char** argv) {
   cli::Action action;
   cli::register_critical(app, action);
   cli::register_solve(app, action);
+  cli::register_simulate(app, action);
+  cli::register_stability(app, action);
   cli::register_diagram(app, action);
+  cli::register_compare(app, action);
   cli::register_reproduce(app, action);
   try {
     app.parse(argc, argv);

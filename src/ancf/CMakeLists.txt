@@ -1,0 +1,2 @@
+target_sources(helicoseir_lib PRIVATE CableElement.cpp CableModel.cpp EquilibriumStability.cpp ModalStability.cpp
+  StabilitySweep.cpp StaticSolver.cpp)

@@ -1,0 +1,110 @@
+#pragma once
+// The ANCF cable of paper section 3 in the frame rotating with omega about the x axis (x down, along g).
+// Each node carries its position r and its slope r' = dr/dp (p: undeformed arc length); an element
+// interpolates them with cubic Hermite shape functions. The top node's position is fixed at the origin,
+// its slope and everything below are the free coordinates q. With the consistent mass M the equations of
+// motion in the rotating frame are
+//   M q'' + static_residual(q) = -gamma M q'       (Rayleigh damping as in the paper)
+// and static_residual is the gradient of potential_energy, so the planar problem is a gradient system:
+// an equilibrium is stable iff tangent_stiffness is positive definite there.
+//
+// The spatial dimension is a template parameter: Dim = 2 is the paper's planar model; Dim = 3 uses the
+// same element with the centrifugal load acting on the two components normal to the axis (a gyroscopic
+// term belongs to the dynamics, not here).
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+#include <vector>
+
+#include "ancf/CableElement.hpp"
+#include "shooting/ShootingSolver.hpp"
+
+namespace helicoseir::ancf {
+
+struct CableParameters {              // consistent units (SI, or dimensionless with l = mu = g = 1)
+  double length = 1.0;                // l
+  double density = 1.0;               // mu, mass per length
+  double axial_stiffness = 1e6;       // EA; the default EA/(mu g l) = 1e6 is nearly inextensible
+  double bending_stiffness = 0.0;     // EI (the paper's chain has none)
+  double gravity = 1.0;               // g, along +x (down)
+  double omega = 0.0;                 // rotation rate about the x axis
+
+  double alpha() const { return omega * omega * length / gravity; }
+  // Throws InputError naming the first parameter out of range.
+  void validate() const;
+};
+
+template <int Dim>
+class CableModel {
+ public:
+  static_assert(Dim == 2 || Dim == 3, "the cable lives in the plane or in space");
+  using Vector = Eigen::VectorXd;
+  using SparseMatrix = Eigen::SparseMatrix<double>;
+  using Point = Eigen::Matrix<double, Dim, 1>;
+
+  static constexpr int kNodeCoordinates = 2 * Dim;           // r and r'
+  static constexpr int kElementCoordinates = 4 * Dim;        // two nodes
+
+  // Throws InputError for bad parameters or an element count outside 1..100000.
+  CableModel(const CableParameters& p, int elements, Discretization d = {});
+
+  int elements() const { return elements_; }
+  // Free coordinates: all nodal coordinates except the top position (the top slope is free).
+  int dof() const { return dof_; }
+  const CableParameters& parameters() const { return parameters_; }
+  const Discretization& discretization() const { return discretization_; }
+  double element_length() const { return element_length_; }
+
+  // Consistent mass on the free coordinates.
+  const SparseMatrix& mass() const { return mass_; }
+
+  // Q_e(q) - Q_gr - Q_cf(q); zero at a relative equilibrium.
+  Vector static_residual(const Vector& q) const;
+  // d static_residual / dq = dQ_e/dq - omega^2 M P_radial (symmetric).
+  SparseMatrix tangent_stiffness(const Vector& q) const;
+  // The same into an existing matrix with the model's sparsity pattern (no allocation after the first call).
+  void tangent_stiffness(const Vector& q, SparseMatrix& out) const;
+  // U_el + U_grav - 1/2 omega^2 * integral mu |r_radial|^2 dp.
+  double potential_energy(const Vector& q) const;
+
+  // Nodes on the curve of a (dimensionless) shooting equilibrium, unit tangents as slopes; with
+  // `prestretch` the slopes are lengthened so that the Green strain carries the continuum tension.
+  // Throws InputError when the equilibrium's alpha differs from the model's.
+  Vector from_equilibrium(const shooting::Equilibrium& e, bool prestretch = true) const;
+  // The straight vertical chain (the trivial equilibrium's shape), pre-stretched by its tension.
+  Vector vertical_state() const;
+
+  Point free_end_position(const Vector& q) const;
+  // Positions along the chain, `points_per_element` per element plus the free end.
+  std::vector<Point> centerline(const Vector& q, int points_per_element) const;
+  // EA * eps at the axial quadrature points, element by element, top to bottom.
+  std::vector<double> quadrature_tensions(const Vector& q) const;
+  // Undeformed arc length of each axial quadrature point (same order as quadrature_tensions).
+  std::vector<double> quadrature_arc_lengths() const;
+
+ private:
+  using ElementVector = Eigen::Matrix<double, kElementCoordinates, 1>;
+  using ElementMatrix = Eigen::Matrix<double, kElementCoordinates, kElementCoordinates>;
+
+  // Free-coordinate index of local coordinate `local` of element `element`; -1 for the fixed top position.
+  int free_index(int element, int local) const;
+  ElementVector gather(const Vector& q, int element) const;
+  void build_mass();
+  void build_stiffness_pattern();
+
+  CableParameters parameters_;
+  Discretization discretization_;
+  int elements_;
+  int dof_;
+  double element_length_;
+  AxialElement<Dim> axial_;
+  SparseMatrix mass_;
+  Vector gravity_load_;              // Q_gr on the free coordinates
+  Vector radial_mask_;               // 1 on the coordinates normal to the rotation axis, else 0
+  SparseMatrix stiffness_pattern_;
+  std::vector<int> value_slots_;     // element-local (a, b) -> position in stiffness_pattern_'s values
+};
+
+extern template class CableModel<2>;
+extern template class CableModel<3>;
+
+}  // namespace helicoseir::ancf

@@ -1,0 +1,65 @@
+#pragma once
+// The pipeline of issue 4 for one point of a branch: the shooting equilibrium seeds the ANCF cable, Newton
+// finds the discrete equilibrium, the lowest eigenvalues of K v = lambda M v give its stability. Everything
+// is dimensionless (l = mu = g = 1, omega = sqrt(alpha)): eigenvalues in g/l, tensions in mu g l.
+//
+// The discrete equilibrium is checked against the continuum: the tension at every axial quadrature point is
+// compared with the shooting tension at the same arc length. Locking shows up as spurious compression
+// inside curved elements and as a wrong number of unstable directions; it is flagged in `warnings`.
+#include <string>
+#include <vector>
+
+#include "ancf/CableModel.hpp"
+#include "ancf/ModalStability.hpp"
+#include "ancf/StaticSolver.hpp"
+#include "shooting/ShootingSolver.hpp"
+
+namespace helicoseir::ancf {
+
+struct AnalysisOptions {
+  int elements = 64;
+  double axial_stiffness = 1e6;     // EA / (mu g l)
+  double bending_stiffness = 0.0;   // EI / (mu g l^3)
+  Discretization discretization;
+  StaticOptions statics;
+  StabilityOptions stability;
+  double tension_tolerance = 0.05;  // flag |T_h - T| > this * max T (locking or a wrong state)
+
+  void validate() const;  // InputError for element counts or stiffnesses out of range
+};
+
+struct EquilibriumStability {
+  double alpha = 0.0;
+  int mode = 0;                      // 0: the vertical state
+  int elements = 0;
+  Eigen::VectorXd q;                 // discrete equilibrium
+  double y_free = 0.0;               // ANCF free-end radius / l
+  double x_free = 0.0;               // ANCF free-end depth / l
+  double y_free_shooting = 0.0;      // continuum value
+  double min_tension = 0.0;          // lowest quadrature-point tension / (mu g l)
+  double max_tension_error = 0.0;    // max |T_h - T| / max T over the quadrature points
+  int interior_sign_changes = 0;     // of y at the nodes (top excluded): mode - 1 if the shape is right
+  ModalResult modal;
+  int newton_iterations = 0;
+  int ea_stages = 0;
+  double statics_seconds = 0.0;      // Newton (without the shooting solve)
+  double eigen_seconds = 0.0;        // LDL^T inertia and Spectra
+  std::vector<std::string> warnings;
+};
+
+// The cable model of the options at alpha.
+CableModel<2> make_model(double alpha, const AnalysisOptions& options);
+
+// Stability of a non-trivial equilibrium found by shooting (its mode is e.mode).
+EquilibriumStability analyze_equilibrium(const shooting::Equilibrium& e, const AnalysisOptions& options);
+// The same from a given start (e.g. the previous discrete equilibrium of a sweep moved by the continuum's
+// change): it must have the model's dof.
+EquilibriumStability analyze_equilibrium(const shooting::Equilibrium& e, const AnalysisOptions& options,
+                                         const Eigen::VectorXd& start);
+// Stability of the vertical state at alpha.
+EquilibriumStability analyze_vertical(double alpha, const AnalysisOptions& options);
+
+// The continuum eigenvalues of the vertical state, lambda_k = j0k^2/4 - alpha (k = 1..count), in g/l.
+std::vector<double> vertical_eigenvalues(double alpha, int count);
+
+}  // namespace helicoseir::ancf

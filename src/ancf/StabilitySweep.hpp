@@ -1,0 +1,33 @@
+#pragma once
+// Stability along the branches: for each mode n, points alpha_n < alpha <= alpha_max equally spaced, each
+// solved by shooting and then by the ANCF statics and eigen-solver; mode 0 is the vertical state on
+// 0 < alpha <= alpha_max. Along a branch each discrete equilibrium starts from the previous one moved by
+// the continuum's change, which cancels the interpolation error of the mesh and keeps Newton short.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "ancf/EquilibriumStability.hpp"
+
+namespace helicoseir::ancf {
+
+struct SweepOptions {
+  std::vector<int> modes;            // 0 = the vertical state, n >= 1 the branches
+  double alpha_max = 50.0;
+  int points = 50;                   // per branch
+  AnalysisOptions analysis;
+  void validate() const;             // InputError for an empty or out-of-range selection
+};
+
+struct BranchStability {
+  int mode = 0;
+  double alpha_start = 0.0;          // alpha_n (0 for the vertical state): the branch exists above it
+  std::vector<EquilibriumStability> points;  // empty when alpha_start >= alpha_max
+  double shooting_seconds = 0.0;
+};
+
+// `progress` receives a short message per point (may be empty).
+std::vector<BranchStability> sweep_stability(const SweepOptions& options,
+                                             const std::function<void(const std::string&)>& progress = {});
+
+}  // namespace helicoseir::ancf

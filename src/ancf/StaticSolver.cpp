@@ -1,0 +1,148 @@
+#include "ancf/StaticSolver.hpp"
+
+#include <Eigen/SparseCholesky>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "common/Errors.hpp"
+
+namespace helicoseir::ancf {
+
+namespace {
+
+double force_scale(const CableParameters& p) {
+  return p.density * p.length * (p.gravity + p.omega * p.omega * p.length);
+}
+
+struct NewtonOutcome {
+  bool converged = false;
+  int iterations = 0;
+  double residual = 0.0;  // relative
+  std::string failure;
+};
+
+// Newton from q (updated in place) with backtracking on |r|_2.
+template <int Dim>
+NewtonOutcome newton(const CableModel<Dim>& model, Eigen::VectorXd& q, const StaticOptions& options) {
+  const double scale = force_scale(model.parameters());
+  // Forces of order EA * eps carry a round-off error of order EA * machine epsilon: no residual below
+  // that floor is meaningful, so it bounds the tolerance from below.
+  const double floor = options.round_off_factor * std::numeric_limits<double>::epsilon() *
+                       model.parameters().axial_stiffness * model.elements() / scale;
+  const double tolerance = std::max(options.tolerance, floor);
+  Eigen::SparseMatrix<double> k;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
+  Eigen::VectorXd r = model.static_residual(q);
+  NewtonOutcome out;
+  out.residual = r.lpNorm<Eigen::Infinity>() / scale;
+  while (out.iterations < options.max_iterations) {
+    if (!std::isfinite(out.residual)) {
+      out.failure = "the residual is not finite";
+      return out;
+    }
+    if (out.residual <= tolerance) {
+      out.converged = true;
+      return out;
+    }
+    model.tangent_stiffness(q, k);
+    if (out.iterations == 0) ldlt.analyzePattern(k);
+    ldlt.factorize(k);
+    ++out.iterations;
+    if (ldlt.info() != Eigen::Success) {
+      out.failure = "the tangent stiffness is singular";
+      return out;
+    }
+    const Eigen::VectorXd dq = ldlt.solve(r);
+    const double norm0 = r.norm();
+    double t = 1.0;
+    Eigen::VectorXd trial = q - dq;
+    Eigen::VectorXd r_trial = model.static_residual(trial);
+    while (!(r_trial.norm() <= (1.0 - 1e-4 * t) * norm0) && t > 1.0 / 1024.0) {
+      t *= 0.5;
+      trial = q - t * dq;
+      r_trial = model.static_residual(trial);
+    }
+    const bool stalled = !(r_trial.norm() < norm0);
+    q = std::move(trial);
+    r = std::move(r_trial);
+    out.residual = r.lpNorm<Eigen::Infinity>() / scale;
+    if (stalled) {
+      out.failure = "the line search found no decrease of the residual";
+      return out;
+    }
+  }
+  out.converged = out.residual <= tolerance;
+  if (!out.converged) out.failure = "the iteration limit was reached";
+  return out;
+}
+
+template <int Dim>
+CableModel<Dim> with_axial_stiffness(const CableModel<Dim>& model, double ea) {
+  CableParameters p = model.parameters();
+  p.axial_stiffness = ea;
+  return CableModel<Dim>(p, model.elements(), model.discretization());
+}
+
+}  // namespace
+
+template <int Dim>
+StaticSolution solve_static(const CableModel<Dim>& model, const Eigen::VectorXd& start,
+                            const StaticOptions& options) {
+  if (start.size() != model.dof()) {
+    throw InputError("the start vector has " + std::to_string(start.size()) + " coordinates; the model has " +
+                     std::to_string(model.dof()));
+  }
+  StaticSolution solution;
+  solution.q = start;
+  StaticOptions direct_options = options;
+  direct_options.max_iterations = std::min(options.max_iterations, options.direct_iterations);
+  const NewtonOutcome direct = newton(model, solution.q, direct_options);
+  solution.iterations = direct.iterations;
+  solution.residual = direct.residual;
+  if (direct.converged) return solution;
+
+  // Continuation in EA. A soft cable turns the start's small strain mismatch into small forces, so Newton
+  // converges there; each stiffer stage starts from the two-term extrapolation q(EA) = q_inf + c / EA
+  // through the last two solutions, which is exact to first order in the strain.
+  const double target = model.parameters().axial_stiffness;
+  const double softest = force_scale(model.parameters()) / options.initial_strain;
+  const int stages = std::max(0, static_cast<int>(std::ceil(std::log10(target / softest))));
+  std::vector<std::pair<double, Eigen::VectorXd>> solved;
+  Eigen::VectorXd q = start;
+  for (int stage = stages; stage >= 0; --stage) {
+    const double ea = target * std::pow(10.0, -static_cast<double>(stage));
+    if (solved.size() >= 2) {
+      const auto& [ea1, q1] = solved[solved.size() - 2];
+      const auto& [ea2, q2] = solved.back();
+      q = q2 + (q2 - q1) * ((1.0 / ea - 1.0 / ea2) / (1.0 / ea2 - 1.0 / ea1));
+    }
+    const CableModel<Dim> softer = with_axial_stiffness(model, ea);
+    const NewtonOutcome o = newton(softer, q, options);
+    solution.iterations += o.iterations;
+    solution.residual = o.residual;
+    ++solution.ea_stages;
+    if (!o.converged) {
+      std::ostringstream msg;
+      msg << "static equilibrium of the ANCF cable (" << model.elements() << " elements, EA = " << target
+          << ") did not converge: directly " << direct.failure << " (relative residual " << direct.residual
+          << " after " << direct.iterations << " Newton iterations); the EA continuation then failed at EA = "
+          << ea << " (stage " << (stages - stage + 1) << " of " << stages + 1 << ", " << o.failure
+          << ", relative residual " << o.residual << " after " << o.iterations
+          << " iterations). Try more elements, a smaller --ea, or check that the mode exists at this alpha.";
+      throw ConvergenceError(msg.str());
+    }
+    solved.emplace_back(ea, q);
+  }
+  solution.q = std::move(q);
+  return solution;
+}
+
+template StaticSolution solve_static<2>(const CableModel<2>&, const Eigen::VectorXd&, const StaticOptions&);
+template StaticSolution solve_static<3>(const CableModel<3>&, const Eigen::VectorXd&, const StaticOptions&);
+
+}  // namespace helicoseir::ancf

@@ -1,0 +1,31 @@
+#pragma once
+// Relative equilibrium of the discrete cable: static_residual(q) = 0 by Newton's method with a
+// backtracking line search on the residual norm (the equilibria of interest are saddles of the
+// potential, so the energy is no merit function). When Newton stalls at the target EA it restarts from a
+// softer cable and raises EA tenfold per stage, each stage starting from an extrapolation in 1/EA.
+#include "ancf/CableModel.hpp"
+
+namespace helicoseir::ancf {
+
+struct StaticOptions {
+  double tolerance = 1e-10;         // on |residual|_inf / (mu l (g + omega^2 l)) ...
+  double round_off_factor = 10.0;   // ... but never below this * machine epsilon * EA * elements / (mu l (g + omega^2 l))
+  int max_iterations = 60;          // Newton iterations per continuation stage
+  int direct_iterations = 15;       // before Newton at the target EA gives way to the continuation
+  double initial_strain = 1e-2;     // the continuation starts where mu l (g + omega^2 l) / EA is this,
+                                    // and multiplies EA by 10 per stage
+};
+
+struct StaticSolution {
+  Eigen::VectorXd q;
+  int iterations = 0;               // Newton iterations over all stages
+  int ea_stages = 0;                // 0: converged at the target EA directly
+  double residual = 0.0;            // relative, as the tolerance
+};
+
+// Throws ConvergenceError with the residual, iterations and the stage it failed at.
+template <int Dim>
+StaticSolution solve_static(const CableModel<Dim>& model, const Eigen::VectorXd& start,
+                            const StaticOptions& options = {});
+
+}  // namespace helicoseir::ancf

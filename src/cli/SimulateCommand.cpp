@@ -1,0 +1,257 @@
+#include "cli/SimulateCommand.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <gnuplot-iostream.h>
+#include <iostream>
+#include <sstream>
+#include <unistd.h>
+
+#include "cli/Commands.hpp"
+#include "cli/Serialize.hpp"
+#include "cli/Validators.hpp"
+#include "common/AtomicFile.hpp"
+#include "common/Errors.hpp"
+#include "common/Format.hpp"
+#include "common/Progress.hpp"
+#include "output/Figure.hpp"
+
+namespace helicoseir::cli {
+
+namespace {
+namespace fs = std::filesystem;
+constexpr int kPointsPerElement = 4;  // centerline resolution in the CSV and figures
+
+dynamics::ChainSimulationOptions run_options(const SimulateOptions& o) {
+  const double alpha = o.input.resolved_alpha();
+  if (o.elements < 2 || o.elements > 2000) {
+    throw InputError("--elements " + std::to_string(o.elements) + " is out of range; valid: 2 to 2000");
+  }
+  dynamics::ChainSimulationOptions r;
+  r.cable = {.length = o.input.scales.length, .density = o.density, .axial_stiffness = o.ea,
+             .bending_stiffness = 0.0, .gravity = o.input.scales.gravity,
+             .omega = o.input.scales.omega_from_alpha(alpha)};
+  r.cable.validate();
+  r.elements = o.elements;
+  r.mode = o.mode;
+  r.damping = o.damping;
+  r.duration = o.time;
+  r.perturbation = o.perturb;
+  r.sample_interval = std::min(0.01, o.time);
+  return r;
+}
+
+nlohmann::ordered_json number_or_null(double v) {
+  return std::isfinite(v) ? nlohmann::ordered_json(round_significant(v)) : nlohmann::ordered_json(nullptr);
+}
+
+std::string history_csv(const dynamics::ChainSimulation& r, const ancf::CableModel<2>& model) {
+  std::ostringstream out;
+  out << "t_s,x_free_m,y_free_m,energy_J,unstable_amplitude\n";
+  for (const auto& s : r.samples) {
+    out << format_number(s.t) << ',' << format_number(model.free_end_position(s.q)[0]) << ','
+        << format_number(s.y_free) << ',' << format_number(s.energy) << ',' << format_number(s.unstable_amplitude)
+        << '\n';
+  }
+  return out.str();
+}
+
+// Centerline of every sample whose index is a multiple of `every`; two blank lines end each sample, so that
+// gnuplot sees one data set per time (`index k`).
+std::string centerline_csv(const dynamics::ChainSimulation& r, const ancf::CableModel<2>& model, std::size_t every) {
+  std::ostringstream out;
+  out << "t_s,p_m,x_m,y_m\n";
+  const double dp = model.element_length() / kPointsPerElement;
+  for (std::size_t k = 0; k < r.samples.size(); k += every) {
+    const auto points = model.centerline(r.samples[k].q, kPointsPerElement);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      out << format_number(r.samples[k].t) << ',' << format_number(dp * static_cast<double>(i)) << ','
+          << format_number(points[i][0]) << ',' << format_number(points[i][1]) << '\n';
+    }
+    out << "\n\n";
+  }
+  return out.str();
+}
+
+std::string title(const SimulateOptions& o, const dynamics::ChainSimulationOptions& run) {
+  std::ostringstream t;
+  t << "form " << o.mode << " at omega = " << format_number(run.cable.omega, 4) << " rad/s (alpha = "
+    << format_number(run.cable.alpha(), 4) << "), gamma = " << format_number(o.damping, 4) << " 1/s";
+  return t.str();
+}
+
+// Paper Figs. 4 and 5: positions overlaid, x down, y across, coloured by time.
+output::Figure frames_figure(const std::string& data, const std::string& caption) {
+  output::Figure f;
+  f.name = "frames";
+  f.data = {{"frames.csv", data}};
+  f.width = 1000;
+  f.height = 750;
+  f.script = "set title '" + caption + "' noenhanced\n"
+             "set xlabel 'y, distance from the rotation axis (m)'\n"
+             "set ylabel 'x, depth below the fixed top (m)'\n"
+             "set yrange [*:*] reverse\n"
+             "set size ratio -1\n"
+             "set cblabel 't (s)'\n"
+             "set palette defined (0 '#1f3a93', 0.5 '#2ca25f', 1 '#e6550d')\n"
+             "set key off\n"
+             "plot 'frames.csv' using 4:3:1 with lines lw 1.5 lc palette\n";
+  return f;
+}
+
+output::Figure history_figure(const std::string& data, const std::string& caption, double y_mode1) {
+  output::Figure f;
+  f.name = "history";
+  f.data = {{"history.csv", data}};
+  f.height = 800;
+  std::ostringstream s;
+  s << "set multiplot layout 2,1 title '" << caption << "' noenhanced\n"
+    << "set xlabel 't (s)'\nset ylabel 'free-end radius y (m)'\n"
+    << "set key bottom left noenhanced\nset yrange [-1.15 * " << format_number(y_mode1) << ":1.15 * "
+    << format_number(y_mode1) << "]\n"
+    << "plot 'history.csv' using 1:3 with lines lw 2 title 'free end', " << format_number(y_mode1)
+    << " with lines dt 2 lc rgb '#888888' title 'first-form statics +-y_free', " << format_number(-y_mode1)
+    << " with lines dt 2 lc rgb '#888888' notitle\n"
+    << "set ylabel 'rotating-frame energy (J)'\nset key top right\nset yrange [*:*]\n"
+    << "plot 'history.csv' using 1:4 with lines lw 2 lc rgb '#e6550d' title 'kinetic + potential'\n"
+    << "unset multiplot\n";
+  f.script = s.str();
+  return f;
+}
+
+// animation.gif through gnuplot's gif terminal, written to a temporary name and renamed when complete.
+void write_animation(const fs::path& dir, const std::string& data, std::size_t frames, double frame_interval,
+                     const std::string& caption, double reach) {
+  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) return;
+  write_file_atomically(dir / "animation.csv", data);
+  const fs::path tmp = dir / (".animation.gif.tmp." + std::to_string(::getpid()));
+  {
+    Gnuplot gp("gnuplot 1>&2");
+    gp << "cd '" << dir.string() << "'\n"
+       << "set terminal gif animate delay 5 size 600,700 font 'Sans,11'\n"
+       << "set output '" << tmp.filename().string() << "'\n"
+       << output::figure_preamble() << "set key off\nset size ratio -1\n"
+       << "set xlabel 'y (m)'\nset ylabel 'x (m)'\n"
+       << "set xrange [" << -reach << ":" << reach << "]\nset yrange [" << reach << ":-0.05] \n"
+       << "do for [k=0:" << frames - 1 << "] {\n"
+       << "  set title sprintf('" << caption << "\\nt = %.2f s', k * " << frame_interval << ") noenhanced\n"
+       << "  plot 'animation.csv' index k using 4:3 with linespoints lw 2 pt 7 ps 0.4 lc rgb '#1f3a93'\n}\n"
+       << "set output\n";
+  }
+  std::error_code ec;
+  if (fs::exists(tmp) && fs::file_size(tmp, ec) > 0) {
+    fs::rename(tmp, dir / "animation.gif", ec);
+  } else {
+    fs::remove(tmp, ec);
+  }
+}
+
+}  // namespace
+
+SimulateOptions paper_simulation(int mode, const std::string& out, double time) {
+  const dynamics::ChainSimulationOptions paper = dynamics::paper_case(mode);
+  SimulateOptions o;
+  o.input.omega = paper.cable.omega;
+  o.input.scales.length = paper.cable.length;
+  o.input.scales.gravity = paper.cable.gravity;
+  o.mode = mode;
+  o.time = time;
+  o.damping = paper.damping;
+  o.density = paper.cable.density;
+  o.ea = paper.cable.axial_stiffness;
+  o.out = out;
+  o.quiet = true;
+  return o;
+}
+
+nlohmann::ordered_json simulation_summary(const SimulateOptions& o, const dynamics::ChainSimulationOptions& run,
+                                          const dynamics::ChainSimulation& r) {
+  const double relative = std::abs(std::abs(r.y_free_final) - r.y_free_mode1) / r.y_free_mode1;
+  nlohmann::ordered_json j;
+  j["alpha"] = round_significant(run.cable.alpha());
+  j["omega_rad_s"] = round_significant(run.cable.omega);
+  j["start_mode"] = o.mode;
+  j["elements"] = o.elements;
+  j["time_s"] = round_significant(o.time);
+  j["damping_1_s"] = round_significant(o.damping);
+  j["perturbation"] = round_significant(o.perturb);
+  j["density_kg_m"] = round_significant(run.cable.density);
+  j["ea_N"] = round_significant(run.cable.axial_stiffness);
+  j["ea_over_mu_g_l"] =
+      round_significant(run.cable.axial_stiffness / (run.cable.density * run.cable.gravity * run.cable.length));
+  j["final_mode"] = r.final_mode;
+  j["y_free_final"] = round_significant(r.y_free_final);
+  j["y_free_mode1"] = round_significant(r.y_free_mode1);
+  j["y_free_relative_difference"] = round_significant(relative);
+  j["y_free_start_equilibrium"] = round_significant(r.y_free_start_equilibrium);
+  j["unstable_directions"] = r.unstable_directions;
+  j["lowest_eigenvalue_1_s2"] = round_significant(r.lowest_eigenvalue);
+  j["growth_rate_predicted"] = number_or_null(r.growth_rate_predicted);
+  j["growth_rate_measured"] = number_or_null(r.growth_rate_measured);
+  j["steps"] = r.stats.steps;
+  j["rejected_steps"] = r.stats.rejected_steps;
+  j["newton_iterations"] = r.stats.newton_iterations;
+  j["smallest_step_s"] = round_significant(r.stats.smallest_step);
+  j["largest_step_s"] = round_significant(r.stats.largest_step);
+  // Timings differ between runs; they are the only fields that are not reproducible byte for byte.
+  j["wall_seconds"] = round_significant(r.wall_seconds, 3);
+  j["setup_seconds"] = round_significant(r.setup_seconds, 3);
+  j["real_time_factor"] = round_significant(o.time / r.wall_seconds, 3);
+  return j;
+}
+
+int run_simulate(const SimulateOptions& o) {
+  const dynamics::ChainSimulationOptions run = run_options(o);
+  const fs::path dir(o.out);
+  ensure_writable_directory(dir);
+  const Progress progress(o.quiet);
+  const dynamics::ChainSimulation r = dynamics::simulate_chain(run, [&](double t) {
+    progress.update("simulate: t = " + format_number(t, 3) + " of " + format_number(o.time, 3) + " s");
+  });
+  progress.finish();
+  const ancf::CableModel<2> model(run.cable, run.elements);
+
+  const nlohmann::ordered_json summary = simulation_summary(o, run, r);
+  write_file_atomically(dir / "summary.json", dump(summary));
+  write_file_atomically(dir / "trajectory.csv", centerline_csv(r, model, 1));
+  const std::string caption = title(o, run);
+  const auto every = static_cast<std::size_t>(std::max(1.0, std::round(o.frame_interval / run.sample_interval)));
+  output::render(dir, frames_figure(centerline_csv(r, model, every), caption));
+  output::render(dir, history_figure(history_csv(r, model), caption, r.y_free_mode1));
+  if (o.gif) {
+    const auto gif_every = static_cast<std::size_t>(std::max(1.0, std::round(0.02 / run.sample_interval)));
+    write_animation(dir, centerline_csv(r, model, gif_every), (r.samples.size() + gif_every - 1) / gif_every,
+                    static_cast<double>(gif_every) * run.sample_interval, caption, 1.05 * run.cable.length);
+  }
+  std::cout << dump(summary);
+  return 0;
+}
+
+void register_simulate(CLI::App& app, Action& action) {
+  auto o = std::make_shared<SimulateOptions>();
+  auto* cmd = app.add_subcommand("simulate",
+                                 "Damped rotating-frame dynamics of the ANCF chain from an equilibrium form (paper "
+                                 "Figs. 4 and 5): frames, history, trajectory CSV, summary.json");
+  o->input.add_options(cmd);
+  cmd->add_option("--mode", o->mode, "start form n >= 1; needs alpha > alpha_n")->check(CLI::Range(1, 1000));
+  cmd->add_option("--time", o->time, "simulated time T in s (> 0)")->check(kPositive)->required();
+  cmd->add_option("--damping", o->damping, "Rayleigh damping gamma in 1/s (>= 0; default 10 as in the paper)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--elements", o->elements, "ANCF elements, 2 to 2000 (default 32)");
+  cmd->add_option("--perturb", o->perturb,
+                  "start at the discrete equilibrium displaced by EPS * l along the most unstable eigenvector "
+                  "(max |y| = 1), |EPS| <= 0.5; 0 (default): the paper's start, the shooting shape")
+      ->check(CLI::Range(-0.5, 0.5));
+  cmd->add_option("--density", o->density, "linear density mu in kg/m (> 0; default 0.0785: steel, A = 1e-5 m^2)")
+      ->check(kPositive);
+  cmd->add_option("--ea", o->ea, "axial stiffness EA in N (> 0; default 1e5: E = 1e10 Pa, A = 1e-5 m^2)")
+      ->check(kPositive);
+  cmd->add_option("--frame-interval", o->frame_interval, "s between the overlaid positions in frames.png (> 0)")
+      ->check(kPositive);
+  cmd->add_flag("!--no-gif", o->gif, "skip animation.gif");
+  cmd->add_option("--out", o->out, "output folder (created if needed; default ./simulation)");
+  cmd->add_flag("--quiet", o->quiet, "no progress on stderr");
+  cmd->callback([o, &action] { action = [o] { return run_simulate(*o); }; });
+}
+
+}  // namespace helicoseir::cli

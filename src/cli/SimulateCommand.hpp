@@ -1,0 +1,38 @@
+#pragma once
+// `helicoseir simulate`: the damped rotating-frame dynamics of the ANCF chain started at an equilibrium
+// form (paper section 4, Figs. 4 and 5). Exposed for `reproduce`, which runs the paper's two cases.
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "cli/PhysicalInput.hpp"
+#include "dynamics/Simulation.hpp"
+
+namespace helicoseir::cli {
+
+struct SimulateOptions {
+  PhysicalInput input;          // --alpha or --omega (rad/s), --length (m), --gravity (m/s^2)
+  int mode = 2;                 // start form
+  double time = 3.0;            // s
+  double damping = 10.0;        // gamma, 1/s
+  int elements = 32;
+  double perturb = 0.0;         // fraction of l along the most unstable eigenvector; 0: the paper's start
+  double density = 0.0785;      // mu, kg/m (steel, A = 1e-5 m^2)
+  double ea = 1e5;              // N (E = 1e10 Pa, A = 1e-5 m^2)
+  double frame_interval = 0.05; // s between the overlaid positions of frames.png
+  bool gif = true;              // animation.gif
+  std::string out = "simulation";
+  bool quiet = false;
+};
+
+// The paper's case for form 2 (omega = 12 rad/s) or 3 (omega = 20 rad/s) into `out`, over `time` s.
+SimulateOptions paper_simulation(int mode, const std::string& out, double time);
+
+// Validates, writes summary.json, history.csv, trajectory.csv, frames.png/svg, history.png/svg and
+// animation.gif into options.out; returns the exit code.
+int run_simulate(const SimulateOptions& options);
+
+// The summary.json content of a finished run.
+nlohmann::ordered_json simulation_summary(const SimulateOptions& options, const dynamics::ChainSimulationOptions& run,
+                                          const dynamics::ChainSimulation& result);
+
+}  // namespace helicoseir::cli

@@ -1,0 +1,1 @@
+target_sources(helicoseir_lib PRIVATE DataFile.cpp Comparison.cpp)

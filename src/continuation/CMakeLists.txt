@@ -1,0 +1,1 @@
+target_sources(helicoseir_lib PRIVATE Continuation.cpp HelicoseirProblems.cpp BifurcationDiagram.cpp)

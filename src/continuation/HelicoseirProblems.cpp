@@ -1,0 +1,49 @@
+#include "continuation/HelicoseirProblems.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace helicoseir::continuation {
+
+namespace {
+Evaluation scalar(double residual, double d_u, double d_lambda) {
+  Evaluation f;
+  f.residual = Eigen::VectorXd::Constant(1, residual);
+  f.jacobian_u = Eigen::MatrixXd::Constant(1, 1, d_u);
+  f.jacobian_lambda = Eigen::VectorXd::Constant(1, d_lambda);
+  return f;
+}
+}  // namespace
+
+double VerticalStateProblem::parameter(double alpha) { return 2.0 * std::sqrt(alpha); }
+
+Evaluation VerticalStateProblem::evaluate(const Eigen::VectorXd& u, double q) const {
+  const shooting::Shot shot = solver_.shoot(u(0), alpha(q));
+  return scalar(shot.residual, shot.d_tau0, shot.d_alpha * 0.5 * q);
+}
+
+double VerticalStateProblem::branch_test(const Eigen::VectorXd&, double, const Evaluation& f,
+                                         const Eigen::VectorXd&) const {
+  return f.jacobian_u(0, 0);
+}
+
+double ModeBranchProblem::alpha(double p) { return std::exp(p); }
+double ModeBranchProblem::parameter(double alpha) { return std::log(alpha); }
+
+Evaluation ModeBranchProblem::evaluate(const Eigen::VectorXd& u, double p) const {
+  const double a = alpha(p);
+  const double y = u(0);
+  const double tau0 = a * y;
+  if (tau0 == 0.0) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    return scalar(nan, nan, nan);
+  }
+  const shooting::Shot shot = solver_.shoot(tau0, a);
+  // G = R / tau0 with tau0 = e^p y: chain rule for d/dy and d/dp at fixed y.
+  const double g = shot.residual / tau0;
+  const double g_tau0 = (shot.d_tau0 - g) / tau0;
+  const double g_alpha = shot.d_alpha / tau0;
+  return scalar(g, g_tau0 * a, a * (g_alpha + g_tau0 * y));
+}
+
+}  // namespace helicoseir::continuation

@@ -1,0 +1,46 @@
+#pragma once
+// The helicoseir's equilibria R(tau0, alpha) = 0 (shooting residual) as continuation problems, in
+// coordinates that keep the arclength well scaled over alpha in [1, 1e4]:
+//   - the vertical state tau0 = 0 in q = 2 sqrt(alpha): its linear test function dR/dtau0 behaves like
+//     J0(q), so consecutive branch points are about pi apart in q for every n and a step bounded by 1
+//     cannot jump over two of them;
+//   - a non-trivial branch in the free-end radius y = tau0 / alpha (bounded by 1) and p = log(alpha),
+//     with the deflated residual R / tau0, which removes the vertical root: near a branch point the
+//     branch is then a regular curve p ~ p_n + c y^2 instead of a pitchfork crossing the vertical state.
+#include "continuation/Continuation.hpp"
+#include "shooting/ShootingSolver.hpp"
+
+namespace helicoseir::continuation {
+
+class VerticalStateProblem : public Problem {
+ public:
+  explicit VerticalStateProblem(const shooting::ShootingSolver& solver) : solver_(solver) {}
+  static double alpha(double q) { return 0.25 * q * q; }
+  static double parameter(double alpha);
+
+  int dimension() const override { return 1; }
+  Evaluation evaluate(const Eigen::VectorXd& u, double q) const override;
+  // dR/dtau0 at tau0 = 0: the linearized problem's characteristic function, zero exactly at alpha_n.
+  double branch_test(const Eigen::VectorXd& u, double q, const Evaluation& f,
+                     const Eigen::VectorXd& tangent) const override;
+
+ private:
+  const shooting::ShootingSolver& solver_;
+};
+
+class ModeBranchProblem : public Problem {
+ public:
+  explicit ModeBranchProblem(const shooting::ShootingSolver& solver) : solver_(solver) {}
+  static double alpha(double p);
+  static double parameter(double alpha);
+  static double tau_free(double y, double p) { return alpha(p) * y; }
+
+  int dimension() const override { return 1; }
+  // Not finite on the vertical state y = 0, where the deflated residual is 0/0.
+  Evaluation evaluate(const Eigen::VectorXd& u, double p) const override;
+
+ private:
+  const shooting::ShootingSolver& solver_;
+};
+
+}  // namespace helicoseir::continuation

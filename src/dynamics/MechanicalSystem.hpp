@@ -1,0 +1,39 @@
+#pragma once
+// The class of models the integrator advances: M q'' + gamma M q' + f(q) = 0 with a constant symmetric
+// positive definite mass matrix M, mass-proportional (Rayleigh) damping gamma >= 0 and a conservative
+// force f = dU/dq with an analytic tangent K = df/dq. The system only evaluates; steppers and drivers
+// own the time stepping (the system / stepper / observer split of Boost.Odeint).
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+
+namespace helicoseir::dynamics {
+
+using Vector = Eigen::VectorXd;
+using SparseMatrix = Eigen::SparseMatrix<double>;
+
+class MechanicalSystem {
+ public:
+  virtual ~MechanicalSystem() = default;
+  virtual const SparseMatrix& mass() const = 0;
+  // gamma in the damping force -gamma M q'.
+  virtual double damping() const = 0;
+  virtual Vector force(const Vector& q) const = 0;
+  virtual SparseMatrix stiffness(const Vector& q) const = 0;
+  virtual double potential_energy(const Vector& q) const = 0;
+  // Weight of each coordinate in the step-size control's error norm (0: not watched); all 1 by default.
+  // A model whose unresolved stiff content sits in known coordinates can leave them out.
+  virtual Eigen::ArrayXd error_weights() const { return Eigen::ArrayXd::Ones(dof()); }
+  int dof() const { return static_cast<int>(mass().rows()); }
+};
+
+// Positions, velocities and (algorithmic) accelerations at time t.
+struct State {
+  double t = 0.0;
+  Vector q, v, a;
+};
+
+double kinetic_energy(const MechanicalSystem& system, const Vector& v);
+// Kinetic plus potential energy; conserved when gamma = 0.
+double total_energy(const MechanicalSystem& system, const State& state);
+
+}  // namespace helicoseir::dynamics

@@ -1,0 +1,151 @@
+#include "dynamics/Simulation.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "ancf/ModalStability.hpp"
+#include "ancf/StaticSolver.hpp"
+#include "common/Errors.hpp"
+#include "dynamics/RotatingChain.hpp"
+#include "shooting/ShootingSolver.hpp"
+
+namespace helicoseir::dynamics {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+void validate(const ChainSimulationOptions& o) {
+  const auto reject = [](const std::string& what) { throw InputError(what); };
+  std::ostringstream m;
+  if (!(o.duration > 0.0) || !std::isfinite(o.duration)) {
+    m << "duration = " << o.duration << " is out of range: it must be > 0";
+    reject(m.str());
+  }
+  if (!(o.sample_interval > 0.0) || !(o.sample_interval <= o.duration)) {
+    m << "sample interval = " << o.sample_interval << " is out of range: it must lie in (0, duration = "
+      << o.duration << "]";
+    reject(m.str());
+  }
+  if (!std::isfinite(o.perturbation) || std::abs(o.perturbation) > 0.5) {
+    m << "perturbation = " << o.perturbation << " is out of range: |EPS| <= 0.5 (a fraction of the length)";
+    reject(m.str());
+  }
+}
+
+// Most unstable (lowest) eigenpair of K v = lambda M v at q, the vector scaled to max |y| = 1 with a
+// non-negative free-end y so that the sign of a perturbation means the same thing on every mesh.
+struct UnstableDirection {
+  double lambda = 0.0;
+  int unstable = 0;
+  Vector m_normalized;  // M-orthonormal eigenvector
+  Vector shape;         // max |y| = 1
+  double scale = 1.0;   // shape = m_normalized / scale
+};
+
+UnstableDirection lowest_mode(const ancf::CableModel<2>& model, const Vector& q) {
+  const auto& p = model.parameters();
+  const double lower_bound = -(p.omega * p.omega + p.gravity / p.length);
+  const ancf::ModalResult modal = ancf::modal_analysis(model.tangent_stiffness(q), model.mass(), lower_bound);
+  UnstableDirection d;
+  d.lambda = modal.eigenvalues.front();
+  d.unstable = modal.unstable_count;
+  d.m_normalized = modal.eigenvectors.col(0);
+  double largest = 0.0;
+  for (const auto& point : model.centerline(d.m_normalized, 8)) largest = std::max(largest, std::abs(point[1]));
+  d.scale = largest * (free_end_radius(model, d.m_normalized) < 0.0 ? -1.0 : 1.0);
+  d.m_normalized /= (d.scale < 0.0 ? -1.0 : 1.0);
+  d.scale = std::abs(d.scale);
+  d.shape = d.m_normalized / d.scale;
+  return d;
+}
+
+}  // namespace
+
+ancf::CableParameters paper_chain(double omega) {
+  constexpr double kYoungModulus = 1e10, kSteelDensity = 7850.0, kArea = 1e-5;
+  return {.length = 1.0, .density = kSteelDensity * kArea, .axial_stiffness = kYoungModulus * kArea,
+          .bending_stiffness = 0.0, .gravity = 9.81, .omega = omega};
+}
+
+ChainSimulationOptions paper_case(int mode) {
+  if (mode != 2 && mode != 3) {
+    std::ostringstream m;
+    m << "paper case mode = " << mode << " does not exist: the paper simulates forms 2 and 3";
+    throw InputError(m.str());
+  }
+  ChainSimulationOptions o;
+  o.cable = paper_chain(mode == 2 ? 12.0 : 20.0);
+  o.mode = mode;
+  return o;
+}
+
+Vector shooting_shape(const ancf::CableModel<2>& model, int mode) {
+  const shooting::ShootingSolver solver;
+  // Shape samples much denser than the nodes, so that interpolating them adds nothing to the mesh error.
+  const int samples = std::max(401, 16 * model.elements() + 1);
+  return model.from_equilibrium(solver.solve(model.parameters().alpha(), mode, samples));
+}
+
+Vector discrete_equilibrium(const ancf::CableModel<2>& model, int mode) {
+  return ancf::solve_static(model, shooting_shape(model, mode)).q;
+}
+
+ChainSimulation simulate_chain(const ChainSimulationOptions& o, const ProgressCallback& progress) {
+  validate(o);
+  const Clock::time_point setup_start = Clock::now();
+  const ancf::CableModel<2> model(o.cable, o.elements);
+  const RotatingChain system(model, o.damping);
+  const double l = o.cable.length;
+
+  ChainSimulation result;
+  result.start_mode = o.mode;
+  const Vector plain_start = shooting_shape(model, o.mode);
+  result.start_equilibrium = ancf::solve_static(model, plain_start).q;
+  result.y_free_start_equilibrium = free_end_radius(model, result.start_equilibrium);
+  result.y_free_mode1 =
+      o.mode == 1 ? std::abs(result.y_free_start_equilibrium) : std::abs(free_end_radius(model, discrete_equilibrium(model, 1)));
+
+  const UnstableDirection direction = lowest_mode(model, result.start_equilibrium);
+  result.lowest_eigenvalue = direction.lambda;
+  result.unstable_directions = direction.unstable;
+  result.unstable_mode = direction.shape;
+  result.growth_rate_predicted = direction.lambda < 0.0 ? predicted_growth_rate(direction.lambda, o.damping)
+                                                         : std::numeric_limits<double>::quiet_NaN();
+
+  const Vector q0 = o.perturbation != 0.0 ? Vector(result.start_equilibrium + (o.perturbation * l) * direction.shape)
+                                          : plain_start;
+  GeneralizedAlpha stepper(system, o.stepper);
+  State state = stepper.initial_state(0.0, q0, Vector::Zero(model.dof()));
+  result.setup_seconds = seconds_since(setup_start);
+
+  const SparseMatrix& mass = model.mass();
+  const Vector projector = (direction.scale / l) * (mass * direction.m_normalized);
+  UniformSampler sampler(0.0, o.sample_interval, [&](const State& s) {
+    result.samples.push_back({s.t, s.q, total_energy(system, s), free_end_radius(model, s.q),
+                              projector.dot(s.q - result.start_equilibrium)});
+    if (progress) progress(s.t);
+  });
+  const Clock::time_point integration_start = Clock::now();
+  result.stats = integrate_adaptive(stepper, state, o.duration, o.control, [&](const State& s) { sampler(s); });
+  result.wall_seconds = seconds_since(integration_start);
+
+  result.final_mode = shape_mode(model, state.q);
+  result.y_free_final = free_end_radius(model, state.q);
+  std::vector<double> t, amplitude;
+  for (const ChainSample& s : result.samples) {
+    t.push_back(s.t);
+    amplitude.push_back(s.unstable_amplitude);
+  }
+  const double lower = std::max(kGrowthFitLower, 5.0 * std::abs(amplitude.front()));
+  result.growth_rate_measured = fit_growth_rate(t, amplitude, lower, kGrowthFitUpper);
+  return result;
+}
+
+}  // namespace helicoseir::dynamics

@@ -1,0 +1,1 @@
+helicoseir_add_test(test_ancf CableElementTest.cpp CableModelTest.cpp StabilityTest.cpp)

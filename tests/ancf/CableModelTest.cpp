@@ -1,0 +1,143 @@
+// The assembled model: residual = energy gradient, tangent = residual Jacobian (central differences), the
+// mass and loads against exact integrals, and the start from a shooting equilibrium.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "ancf/CableModel.hpp"
+#include "common/Errors.hpp"
+
+namespace helicoseir::ancf {
+namespace {
+
+CableParameters rotating_parameters() {
+  CableParameters p;
+  p.length = 1.3;
+  p.density = 0.8;
+  p.axial_stiffness = 50.0;     // soft, so that the elastic forces are not all of them
+  p.bending_stiffness = 0.02;
+  p.gravity = 9.81;
+  p.omega = 3.0;
+  return p;
+}
+
+// A smooth, slightly stretched curve through the origin.
+Eigen::VectorXd curved_state(const CableModel<2>& model) {
+  const double l = model.parameters().length;
+  Eigen::VectorXd q(model.dof());
+  for (int node = 0; node <= model.elements(); ++node) {
+    const double s = l * node / model.elements();
+    const double values[4] = {1.01 * s, 0.2 * std::sin(2.0 * s), 1.01, 0.4 * std::cos(2.0 * s)};
+    for (int c = 0; c < 4; ++c) {
+      if (node * 4 + c - 2 >= 0) q[node * 4 + c - 2] = values[c];
+    }
+  }
+  return q;
+}
+
+TEST(CableModel, CountsFreeCoordinates) {
+  const CableModel<2> planar(CableParameters{}, 10);
+  EXPECT_EQ(planar.dof(), 11 * 4 - 2);
+  const CableModel<3> spatial(CableParameters{}, 10);
+  EXPECT_EQ(spatial.dof(), 11 * 6 - 3);
+}
+
+TEST(CableModel, ResidualIsTheGradientOfThePotential) {
+  const CableModel<2> model(rotating_parameters(), 5);
+  const Eigen::VectorXd q = curved_state(model);
+  const Eigen::VectorXd r = model.static_residual(q);
+  const double step = 1e-6;
+  for (int i = 0; i < model.dof(); ++i) {
+    Eigen::VectorXd plus = q, minus = q;
+    plus[i] += step;
+    minus[i] -= step;
+    const double gradient = (model.potential_energy(plus) - model.potential_energy(minus)) / (2.0 * step);
+    EXPECT_NEAR(gradient, r[i], 1e-6 * r.norm()) << "coordinate " << i;
+  }
+}
+
+TEST(CableModel, TangentIsTheSymmetricJacobianOfTheResidual) {
+  for (int degree : {Discretization::kPointwiseStrain, 1}) {
+    Discretization d;
+    d.strain_degree = degree;
+    const CableModel<2> model(rotating_parameters(), 4, d);
+    const Eigen::VectorXd q = curved_state(model);
+    const Eigen::MatrixXd k = Eigen::MatrixXd(model.tangent_stiffness(q));
+    const double step = 1e-6;
+    for (int i = 0; i < model.dof(); ++i) {
+      Eigen::VectorXd plus = q, minus = q;
+      plus[i] += step;
+      minus[i] -= step;
+      const Eigen::VectorXd column = (model.static_residual(plus) - model.static_residual(minus)) / (2.0 * step);
+      EXPECT_LT((column - k.col(i)).norm(), 1e-6 * k.norm()) << "degree " << degree << ", coordinate " << i;
+    }
+    EXPECT_LT((k - k.transpose()).norm(), 1e-12 * k.norm());
+  }
+}
+
+TEST(CableModel, TangentInPlaceReusesThePattern) {
+  const CableModel<2> model(rotating_parameters(), 6);
+  const Eigen::VectorXd q = curved_state(model);
+  Eigen::SparseMatrix<double> k;
+  model.tangent_stiffness(q, k);
+  const double* storage = k.valuePtr();
+  model.tangent_stiffness(q, k);
+  EXPECT_EQ(storage, k.valuePtr());
+  EXPECT_LT((Eigen::MatrixXd(k) - Eigen::MatrixXd(model.tangent_stiffness(q))).norm(), 1e-12);
+}
+
+TEST(CableModel, GravityAndCentrifugalPotentialsMatchExactIntegrals) {
+  CableParameters p = rotating_parameters();
+  p.bending_stiffness = 0.0;
+  const int n = 7;
+  const double h = p.length / n;
+  const CableModel<2> model(p, n);
+  // The unstretched vertical chain (no elastic energy), shifted sideways by y0 below the top node.
+  const double y0 = 0.3;
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(model.dof());
+  for (int node = 0; node <= n; ++node) {
+    if (node > 0) q[4 * node - 2] = p.length * node / n;
+    if (node > 0) q[4 * node - 1] = y0;
+    q[4 * node] = 1.0;
+  }
+  // Gravity: -mu g integral x dp = -mu g l^2 / 2. Centrifugal: -1/2 omega^2 mu integral y^2 dp, where the top
+  // element carries y = y0 s3(xi) with integral s3^2 = 13 h / 35 and the others y = y0. The slope of the
+  // top element is zero at both ends but y' is not: its axial strain is not zero, so remove it by EA -> 0.
+  const double gravity = -p.density * p.gravity * p.length * p.length / 2.0;
+  const double centrifugal =
+      -0.5 * p.omega * p.omega * p.density * y0 * y0 * ((p.length - h) + 13.0 * h / 35.0);
+  CableParameters soft = p;
+  soft.axial_stiffness = 1e-300;
+  EXPECT_NEAR(CableModel<2>(soft, n).potential_energy(q), gravity + centrifugal, 1e-12);
+}
+
+TEST(CableModel, StartsOnTheShootingCurve) {
+  CableParameters p;
+  p.omega = std::sqrt(5.0);
+  const CableModel<2> model(p, 16);
+  const shooting::Equilibrium e = shooting::ShootingSolver().solve(5.0, 1);
+  const Eigen::VectorXd q = model.from_equilibrium(e, false);
+  const auto end = model.free_end_position(q);
+  EXPECT_NEAR(end[0], e.x_free, 1e-9);
+  EXPECT_NEAR(end[1], e.y_free, 1e-9);
+  // Unit tangents without pre-stretch.
+  for (int node = 0; node <= 16; ++node) EXPECT_NEAR(q.segment<2>(4 * node).norm(), 1.0, 1e-6);
+  // Pre-stretched slopes have |r'|^2 = 1 + 2 T / EA, at the top T = top tension.
+  const Eigen::VectorXd stretched = model.from_equilibrium(e, true);
+  EXPECT_NEAR(stretched.segment<2>(0).squaredNorm(), 1.0 + 2.0 * e.top_tension / p.axial_stiffness, 1e-9);
+}
+
+TEST(CableModel, RejectsBadInput) {
+  CableParameters p;
+  EXPECT_THROW(CableModel<2>(p, 0), InputError);
+  p.axial_stiffness = -1.0;
+  EXPECT_THROW(CableModel<2>(p, 4), InputError);
+  CableParameters spinning;
+  spinning.omega = 1.0;
+  const CableModel<2> model(spinning, 4);
+  const shooting::Equilibrium e = shooting::ShootingSolver().solve(2.0, 1);
+  EXPECT_THROW(model.from_equilibrium(e), InputError);  // alpha 2 vs the model's 1
+}
+
+}  // namespace
+}  // namespace helicoseir::ancf

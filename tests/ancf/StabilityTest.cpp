@@ -1,0 +1,157 @@
+// Statics and modal stability against the continuum: the vertical chain's exact spectrum, the shooting
+// solution's free-end radius, the n - 1 unstable directions of mode n, the zero crossings at alpha_n, and the
+// locking pitfall of the exactly integrated Green strain.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "ancf/EquilibriumStability.hpp"
+#include "ancf/ModalStability.hpp"
+#include "common/Errors.hpp"
+#include "linear/BesselLinearization.hpp"
+
+namespace helicoseir::ancf {
+namespace {
+
+AnalysisOptions options_with(int elements, double ea = 1e6) {
+  AnalysisOptions o;
+  o.elements = elements;
+  o.axial_stiffness = ea;
+  return o;
+}
+
+bool has_locking_warning(const EquilibriumStability& r) {
+  for (const auto& w : r.warnings) {
+    if (w.find("locking") != std::string::npos) return true;
+  }
+  return false;
+}
+
+TEST(ModalAnalysis, SolvesADiagonalPencilAndCountsNegativePivots) {
+  // K = diag(-3, -1, 2, 5, ...), M = 2 I: eigenvalues K_ii / 2, two of them negative.
+  const int n = 12;
+  Eigen::SparseMatrix<double> k(n, n), m(n, n);
+  for (int i = 0; i < n; ++i) {
+    k.insert(i, i) = (i == 0 ? -3.0 : i == 1 ? -1.0 : 2.0 + 3.0 * i);
+    m.insert(i, i) = 2.0;
+  }
+  StabilityOptions options;
+  options.eigenvalues = 4;
+  const ModalResult r = modal_analysis(k, m, -2.0, options);
+  ASSERT_EQ(r.eigenvalues.size(), 4u);
+  EXPECT_NEAR(r.eigenvalues[0], -1.5, 1e-12);
+  EXPECT_NEAR(r.eigenvalues[1], -0.5, 1e-12);
+  EXPECT_NEAR(r.eigenvalues[2], 4.0, 1e-12);
+  EXPECT_NEAR(r.eigenvalues[3], 5.5, 1e-12);
+  EXPECT_EQ(r.unstable_count, 2);
+  EXPECT_EQ(r.inertia_unstable, 2);
+  EXPECT_EQ(negative_inertia(k), 2);
+}
+
+// The straight chain's planar spectrum is lambda_k = j0k^2/4 - alpha exactly. Cubic Hermite elements converge
+// like h^6 for the eigenvalues (observed: orders 4.9 and 5.6 on k = 5 from 8 to 16 to 32 elements); the
+// extensibility offset of order 1/EA (here 1e-6) stays below the errors compared.
+TEST(VerticalState, SpectrumConvergesToTheBesselValues) {
+  const double alpha = 2.0;
+  const std::vector<double> exact = vertical_eigenvalues(alpha, 5);
+  std::vector<double> errors;
+  for (int elements : {8, 16, 32}) {
+    AnalysisOptions o = options_with(elements);
+    o.stability.eigenvalues = 5;
+    const EquilibriumStability r = analyze_vertical(alpha, o);
+    ASSERT_GE(r.modal.eigenvalues.size(), 5u);
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(r.modal.eigenvalues[k], exact[k], 1e-3 * std::abs(exact[k]));
+    errors.push_back(std::abs(r.modal.eigenvalues[4] - exact[4]));
+    EXPECT_EQ(r.modal.unstable_count, 1);  // alpha_1 = 1.446 < 2 < alpha_2
+    EXPECT_TRUE(r.modal.counts_agree());
+  }
+  EXPECT_GT(std::log2(errors[0] / errors[1]), 4.5) << errors[0] << " -> " << errors[1];
+  EXPECT_GT(std::log2(errors[1] / errors[2]), 4.5) << errors[1] << " -> " << errors[2];
+}
+
+TEST(VerticalState, ExtensibilityShiftsTheSpectrumByOrderOneOverEA) {
+  const double alpha = 2.0;
+  const double exact = vertical_eigenvalues(alpha, 1)[0];
+  const double soft = analyze_vertical(alpha, options_with(16, 1e4)).modal.eigenvalues[0] - exact;
+  const double stiff = analyze_vertical(alpha, options_with(16, 1e5)).modal.eigenvalues[0] - exact;
+  EXPECT_GT(std::abs(soft / stiff), 5.0);
+  EXPECT_LT(std::abs(soft / stiff), 20.0);
+}
+
+TEST(VerticalState, AnEigenvalueCrossesZeroAtEachCriticalAlpha) {
+  for (int n = 1; n <= 4; ++n) {
+    const double alpha_n = linear::critical_alpha(n);
+    const EquilibriumStability below = analyze_vertical(alpha_n * 0.98, options_with(32));
+    const EquilibriumStability above = analyze_vertical(alpha_n * 1.02, options_with(32));
+    EXPECT_EQ(below.modal.unstable_count, n - 1) << "n = " << n;
+    EXPECT_EQ(above.modal.unstable_count, n) << "n = " << n;
+    EXPECT_TRUE(below.modal.counts_agree() && above.modal.counts_agree());
+    // The crossing eigenvalue is the n-th lowest: lambda_n = alpha_n - alpha = -+0.02 alpha_n.
+    EXPECT_NEAR(below.modal.eigenvalues[n - 1], 0.02 * alpha_n, 1e-3 * alpha_n);
+    EXPECT_NEAR(above.modal.eigenvalues[n - 1], -0.02 * alpha_n, 1e-3 * alpha_n);
+  }
+}
+
+TEST(Statics, FreeEndRadiusConvergesToShootingLikeOneOverEA) {
+  const shooting::Equilibrium e = shooting::ShootingSolver().solve(10.0, 1);
+  std::vector<double> offsets;
+  for (double ea : {1e4, 1e5, 1e6}) {
+    const EquilibriumStability r = analyze_equilibrium(e, options_with(32, ea));
+    offsets.push_back(r.y_free - e.y_free);
+    EXPECT_EQ(r.y_free_shooting, e.y_free);
+  }
+  EXPECT_GT(offsets[0] / offsets[1], 7.0);
+  EXPECT_LT(offsets[0] / offsets[1], 13.0);
+  EXPECT_LT(std::abs(offsets[2]), 10.0 / 1e6);
+}
+
+struct ModeCase {
+  double alpha;
+  int mode;
+};
+
+class ModeCount : public ::testing::TestWithParam<ModeCase> {};
+
+// Mode n has exactly n - 1 unstable directions, with no locking, on the default mesh.
+TEST_P(ModeCount, ModeNHasNMinusOneUnstableDirections) {
+  const ModeCase c = GetParam();
+  const shooting::Equilibrium e = shooting::ShootingSolver().solve(c.alpha, c.mode);
+  const EquilibriumStability r = analyze_equilibrium(e, AnalysisOptions{});
+  EXPECT_EQ(r.modal.unstable_count, c.mode - 1);
+  EXPECT_EQ(r.modal.inertia_unstable, c.mode - 1);
+  EXPECT_EQ(r.interior_sign_changes, c.mode - 1);
+  EXPECT_FALSE(has_locking_warning(r)) << r.warnings.front();
+  EXPECT_GT(r.min_tension, 0.0);
+  EXPECT_NEAR(r.y_free, e.y_free, 1e-4);
+}
+
+INSTANTIATE_TEST_SUITE_P(Branches, ModeCount,
+                         ::testing::Values(ModeCase{1.6, 1}, ModeCase{100.0, 1}, ModeCase{14.7, 2}, ModeCase{100.0, 2},
+                                           ModeCase{40.8, 3}, ModeCase{60.0, 4}, ModeCase{100.0, 4},
+                                           ModeCase{100.0, 5}));
+
+// The prototype's failure, reproduced with the plain Green strain: spurious compression inside curved
+// elements, far beyond the continuum tension. It is flagged; the default element does not lock.
+TEST(Locking, PointwiseGreenStrainLocksAndIsFlagged) {
+  const shooting::Equilibrium e = shooting::ShootingSolver().solve(20.0, 2);
+  AnalysisOptions locking = options_with(32, 1e7);
+  locking.discretization.strain_degree = Discretization::kPointwiseStrain;
+  const EquilibriumStability bad = analyze_equilibrium(e, locking);
+  EXPECT_LT(bad.min_tension, -1.0);
+  EXPECT_TRUE(has_locking_warning(bad));
+
+  const EquilibriumStability good = analyze_equilibrium(e, options_with(32, 1e7));
+  EXPECT_GT(good.min_tension, 0.0);
+  EXPECT_LT(good.max_tension_error, 0.02);
+  EXPECT_FALSE(has_locking_warning(good));
+  EXPECT_EQ(good.modal.unstable_count, 1);
+}
+
+TEST(Analysis, RejectsBadOptions) {
+  EXPECT_THROW(analyze_vertical(2.0, options_with(0)), InputError);
+  EXPECT_THROW(analyze_vertical(2.0, options_with(8, -5.0)), InputError);
+  EXPECT_THROW(analyze_vertical(-1.0, options_with(8)), InputError);
+}
+
+}  // namespace
+}  // namespace helicoseir::ancf

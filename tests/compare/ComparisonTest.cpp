@@ -1,0 +1,81 @@
+// Comparison against values known independently of the continuation: the Bessel critical values of the
+// shipped example file and the shooting solver's bracketing scan at fixed alpha.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+
+#include "cli/CompareCommand.hpp"
+#include "common/Errors.hpp"
+#include "compare/Comparison.hpp"
+#include "shooting/ShootingSolver.hpp"
+
+namespace helicoseir::compare {
+namespace {
+
+TEST(Comparison, ShippedExampleMatchesTheBesselCriticalValues) {
+  const auto data = read_data_file(std::filesystem::path(HELICOSEIR_SOURCE_DIR) / "analysis/data/example-comparison.csv");
+  ASSERT_EQ(data.size(), 5u);
+  const Comparison c = compare(data);
+  for (const Residual& r : c.residuals) {
+    EXPECT_EQ(r.data.quantity, Quantity::AlphaCritical);
+    ASSERT_TRUE(r.relative);
+    EXPECT_LT(std::abs(*r.relative), 1e-10) << "line " << r.data.line;
+    EXPECT_DOUBLE_EQ(r.residual, r.data.value - r.model);
+  }
+}
+
+TEST(Comparison, ModelValuesAreTheShootingSolutionsAtTheDataAlpha) {
+  const shooting::ShootingSolver solver;
+  const shooting::Equilibrium e2 = solver.solve(14.7, 2, 2);
+  const shooting::Equilibrium e3 = solver.solve(40.8, 3, 2);
+  const std::string text = "source,mode,alpha,quantity,value,uncertainty\n"
+                           "test,2,14.7,y_free,0.3,0.01\n"
+                           "test,3,40.8,phi_top_deg,30,\n"
+                           "test,3,40.8,x_free,0.7,0.1\n";
+  const Comparison c = compare(parse_data(text, "t.csv"));
+  ASSERT_EQ(c.residuals.size(), 3u);
+  EXPECT_LT(std::abs(c.residuals[0].model / e2.y_free - 1.0), 1e-10);
+  EXPECT_LT(std::abs(c.residuals[1].model / e3.phi_top_deg - 1.0), 1e-10);
+  EXPECT_LT(std::abs(c.residuals[2].model / e3.x_free - 1.0), 1e-10);
+  EXPECT_NEAR(*c.residuals[0].in_uncertainty, (0.3 - e2.y_free) / 0.01, 1e-8);
+  EXPECT_FALSE(c.residuals[1].in_uncertainty);
+  const std::string csv = residuals_csv(c.residuals);
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "line,source,mode,alpha,quantity,value,uncertainty,model,residual,relative_residual,"
+            "residual_in_uncertainty");
+}
+
+TEST(Comparison, ModeThatDoesNotExistAtTheAlphaIsAnInputErrorNamingTheLine) {
+  const std::string text = "source,mode,alpha,quantity,value\ntest,1,2,y_free,0.7\ntest,3,10,y_free,0.1\n";
+  try {
+    compare(parse_data(text, "t.csv"));
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("line 3: mode 3 does not exist at alpha = 10"), std::string::npos) << e.what();
+  }
+}
+
+TEST(CompareCommand, WritesResidualsAndTheOverlaidDiagram) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("helicoseir-compare-test-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  {
+    std::ofstream(dir / "data.csv") << "source,mode,alpha,quantity,value,uncertainty\ntest,1,5,y_free,0.95,0.02\n"
+                                       "exact,2,,alpha_critical,7.61781558591552,\n";
+  }
+  cli::CompareOptions o;
+  o.data = (dir / "data.csv").string();
+  o.out = (dir / "out").string();
+  o.quiet = true;
+  EXPECT_EQ(cli::run_compare(o), 0);
+  EXPECT_TRUE(fs::exists(dir / "out/residuals.csv"));
+  EXPECT_TRUE(fs::exists(dir / "out/comparison.gp"));
+  EXPECT_TRUE(fs::exists(dir / "out/comparison_points.csv"));
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace helicoseir::compare

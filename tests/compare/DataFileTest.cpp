@@ -1,0 +1,139 @@
+// The comparison data parser: valid files, each kind of malformed row (with the line in the message),
+// and a randomized campaign of mutated and random inputs that must end in a value or a clean InputError.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "common/Errors.hpp"
+#include "compare/DataFile.hpp"
+
+namespace helicoseir::compare {
+namespace {
+
+const std::string kValid =
+    "# comment\n"
+    "source,mode,alpha,quantity,value,uncertainty\n"
+    "\n"
+    "\"Smith, 2001 \"\"Fig. 2\"\"\",2,14.7,y_free,0.25,0.01\n"
+    "exact,1,,alpha_critical,1.4457964907367,\n"
+    "x,3,40.8,phi_top_deg,-12.5,\r\n";
+
+TEST(DataFile, ParsesQuotedFieldsOptionalColumnsAndComments) {
+  const auto points = parse_data(kValid, "d.csv");
+  ASSERT_EQ(points.size(), 3u);
+  EXPECT_EQ(points[0].line, 4);
+  EXPECT_EQ(points[0].source, "Smith, 2001 \"Fig. 2\"");
+  EXPECT_EQ(points[0].mode, 2);
+  EXPECT_EQ(*points[0].alpha, 14.7);
+  EXPECT_EQ(points[0].quantity, Quantity::YFree);
+  EXPECT_EQ(points[0].value, 0.25);
+  EXPECT_EQ(*points[0].uncertainty, 0.01);
+  EXPECT_FALSE(points[1].alpha);
+  EXPECT_EQ(points[1].quantity, Quantity::AlphaCritical);
+  EXPECT_FALSE(points[1].uncertainty);
+  EXPECT_EQ(points[2].quantity, Quantity::PhiTopDeg);
+  EXPECT_EQ(points[2].value, -12.5);
+  EXPECT_EQ(points[2].line, 6);
+}
+
+TEST(DataFile, HeaderWithoutUncertaintyColumn) {
+  const auto points = parse_data("source,mode,alpha,quantity,value\nA,1,2,t_top,0.6\n", "d.csv");
+  ASSERT_EQ(points.size(), 1u);
+  EXPECT_EQ(points[0].quantity, Quantity::TTop);
+}
+
+void expect_error(const std::string& row, const std::string& fragment) {
+  const std::string text = "source,mode,alpha,quantity,value,uncertainty\n" + row + "\n";
+  try {
+    parse_data(text, "d.csv");
+    ADD_FAILURE() << "accepted: " << row;
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("d.csv line 2: "), std::string::npos) << what;
+    EXPECT_NE(what.find(fragment), std::string::npos) << what;
+  }
+}
+
+TEST(DataFile, MalformedRowsNameTheLineAndTheField) {
+  expect_error("A,0,2,y_free,0.5,", "mode '0'");
+  expect_error("A,61,2,y_free,0.5,", "mode '61'");
+  expect_error("A,1.5,2,y_free,0.5,", "mode '1.5'");
+  expect_error("A,1,-2,y_free,0.5,", "alpha '-2'");
+  expect_error("A,1,2e5,y_free,0.5,", "alpha '2e5'");
+  expect_error("A,1,,y_free,0.5,", "alpha ''");
+  expect_error("A,1,2,alpha_critical,0.5,", "alpha must be empty");
+  expect_error("A,1,2,radius,0.5,", "quantity 'radius'");
+  expect_error("A,1,2,y_free,nan,", "value 'nan'");
+  expect_error("A,1,2,y_free,1e999,", "value '1e999'");
+  expect_error("A,1,2,y_free, 0.5,", "value ' 0.5'");
+  expect_error("A,1,2,y_free,0.5,0", "uncertainty '0'");
+  expect_error("A,1,2,y_free,0.5,-1", "uncertainty '-1'");
+  expect_error("A,1,2,y_free,0.5", "5 fields");
+  expect_error("A,1,2,y_free,0.5,1,7", "7 fields");
+  expect_error(",1,2,y_free,0.5,", "source is empty");
+  expect_error("\"A,1,2,y_free,0.5,", "not closed");
+  expect_error("\"A\"x,1,2,y_free,0.5,", "quoted field must be followed");
+  expect_error("A\"B,1,2,y_free,0.5,", "quote inside an unquoted field");
+}
+
+TEST(DataFile, HeaderAndEmptyFiles) {
+  EXPECT_THROW(parse_data("", "d.csv"), InputError);
+  EXPECT_THROW(parse_data("# only a comment\n", "d.csv"), InputError);
+  EXPECT_THROW(parse_data("source,mode,alpha,quantity,value\n", "d.csv"), InputError);
+  try {
+    parse_data("\nmode,source,alpha,quantity,value\n", "d.csv");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("d.csv line 2: the header"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(read_data_file("/nonexistent/helicoseir/data.csv"), InputError);
+}
+
+// Random edits of a valid file (and random byte strings): parsing must return or throw InputError whose
+// message names the file and a line; never crash, hang or throw anything else (ASan/UBSan check the rest).
+TEST(DataFile, RandomizedMalformedInputsFailCleanly) {
+  std::mt19937 rng(20240611);
+  static constexpr char kAlphabet[] = ",\"\n\r#0123456789.eE+-_ abcdefghijklmnopqrstuvwxyz\xEF\xBB\xBF\0\xff";
+  const std::string alphabet(kAlphabet, sizeof kAlphabet - 1);  // with the NUL byte
+  const auto pick = [&](const std::string& s) { return s[std::uniform_int_distribution<std::size_t>(0, s.size() - 1)(rng)]; };
+  int accepted = 0, rejected = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    std::string text = kValid;
+    if (trial % 10 == 0) {
+      text.clear();
+      const int length = std::uniform_int_distribution<int>(0, 200)(rng);
+      for (int i = 0; i < length; ++i) text += pick(alphabet);
+    } else {
+      const int edits = std::uniform_int_distribution<int>(1, 4)(rng);
+      for (int e = 0; e < edits && !text.empty(); ++e) {
+        const std::size_t at = std::uniform_int_distribution<std::size_t>(0, text.size() - 1)(rng);
+        switch (std::uniform_int_distribution<int>(0, 3)(rng)) {
+          case 0: text.erase(at, 1); break;
+          case 1: text.insert(at, 1, pick(alphabet)); break;
+          case 2: text[at] = pick(alphabet); break;
+          default: text.insert(at, text.substr(at, 30)); break;
+        }
+      }
+    }
+    try {
+      const auto points = parse_data(text, "fuzz.csv");
+      ++accepted;
+      for (const auto& p : points) {
+        EXPECT_GE(p.mode, 1);
+        EXPECT_TRUE(std::isfinite(p.value));
+        EXPECT_EQ(p.alpha.has_value(), p.quantity != Quantity::AlphaCritical);
+      }
+    } catch (const InputError& e) {
+      ++rejected;
+      const std::string what = e.what();
+      ASSERT_EQ(what.rfind("fuzz.csv", 0), 0u) << what;
+      ASSERT_LT(what.size(), 400u) << what;
+    }
+  }
+  // The campaign exercised both outcomes.
+  EXPECT_GT(accepted, 100);
+  EXPECT_GT(rejected, 1000);
+}
+
+}  // namespace
+}  // namespace helicoseir::compare

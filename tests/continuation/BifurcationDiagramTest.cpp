@@ -1,0 +1,168 @@
+// The helicoseir's bifurcation diagram checked against what does not come from the continuation: the
+// Bessel zeros (branch points), the shooting solver's own bracketing scan at fixed alpha (branch points
+// and labelled points), and Kolodner's theorem (no folds, no further branch points, one branch per mode).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/Errors.hpp"
+#include "continuation/BifurcationDiagram.hpp"
+#include "linear/BesselLinearization.hpp"
+
+namespace helicoseir::continuation {
+namespace {
+
+const std::vector<double> kLabels = {2, 5, 10, 14.7, 20, 40.8, 50, 100, 200};
+
+const BifurcationDiagram& paper_diagram() {
+  static const BifurcationDiagram d = [] {
+    DiagramSettings s;
+    s.labels = kLabels;
+    return compute_diagram(s);
+  }();
+  return d;
+}
+
+double relative(double a, double b) { return std::abs(a - b) / std::max(std::abs(b), 1e-300); }
+
+std::vector<DiagramSpecialPoint> of_type(const BifurcationDiagram& d, SpecialType t, int mode = -1) {
+  std::vector<DiagramSpecialPoint> out;
+  for (const auto& p : d.special_points) {
+    if (p.type == t && (mode < 0 || p.mode == mode)) out.push_back(p);
+  }
+  return out;
+}
+
+TEST(BifurcationDiagram, BranchPointsAreTheBesselValues) {
+  // The vertical state is traced up to the branch point of the last requested mode.
+  const auto bps = of_type(paper_diagram(), SpecialType::BranchPoint);
+  ASSERT_EQ(bps.size(), 5u);
+  for (int n = 1; n <= 5; ++n) {
+    const double j = linear::bessel_zero_j0(n);
+    EXPECT_LT(relative(bps[n - 1].equilibrium.alpha, j * j / 4.0), 1e-10) << "mode " << n;
+    EXPECT_EQ(bps[n - 1].mode, n);
+    EXPECT_EQ(bps[n - 1].equilibrium.y_free, 0.0);
+  }
+}
+
+TEST(BifurcationDiagram, NoFoldsAndNoFurtherBranchPointsOnModesOneToFive) {
+  const BifurcationDiagram& d = paper_diagram();
+  EXPECT_TRUE(of_type(d, SpecialType::Fold).empty());
+  // Branch points detected on a mode branch would be listed with a non-zero amplitude.
+  for (const auto& bp : of_type(d, SpecialType::BranchPoint)) EXPECT_EQ(bp.equilibrium.tau_free, 0.0);
+  ASSERT_EQ(d.branches.size(), 6u);
+  EXPECT_EQ(d.branches[0].points.back().equilibrium.alpha, 200.0);
+  for (int n = 1; n <= 5; ++n) {
+    const DiagramBranch& b = d.branches[n];
+    ASSERT_EQ(b.mode, n);
+    // Independent of the detector: alpha strictly increases and the mode (node count) never changes.
+    for (std::size_t i = 1; i < b.points.size(); ++i) {
+      EXPECT_GT(b.points[i].equilibrium.alpha, b.points[i - 1].equilibrium.alpha) << "mode " << n << " point " << i;
+      EXPECT_EQ(b.points[i].equilibrium.mode, n);
+      EXPECT_GT(b.points[i].equilibrium.y_free, 0.0);
+    }
+    EXPECT_NEAR(b.points.back().equilibrium.alpha, 200.0, 1e-11);
+  }
+}
+
+TEST(BifurcationDiagram, BranchesPassThroughIndependentlySolvedEquilibria) {
+  const shooting::ShootingSolver solver;
+  for (int n = 1; n <= 5; ++n) {
+    const DiagramBranch& b = paper_diagram().branches[n];
+    for (std::size_t i = 2; i < b.points.size(); i += 3) {
+      const shooting::Equilibrium& e = b.points[i].equilibrium;
+      const shooting::Equilibrium ref = solver.solve(e.alpha, n, 2);
+      EXPECT_LT(relative(e.y_free, ref.y_free), 1e-10) << "mode " << n << " alpha " << e.alpha;
+      EXPECT_LT(relative(e.t_top, ref.t_top), 1e-10) << "mode " << n << " alpha " << e.alpha;
+    }
+  }
+}
+
+TEST(BifurcationDiagram, LabelledPointsOnEveryBranchMatchShootingAtThatAlpha) {
+  const shooting::ShootingSolver solver;
+  for (int n = 1; n <= 5; ++n) {
+    const auto uz = of_type(paper_diagram(), SpecialType::Label, n);
+    const auto expected = std::count_if(kLabels.begin(), kLabels.end(),
+                                        [&](double a) { return a > linear::critical_alpha(n); });
+    ASSERT_EQ(static_cast<long>(uz.size()), expected) << "mode " << n;
+    for (const auto& p : uz) {
+      const shooting::Equilibrium& e = p.equilibrium;
+      EXPECT_TRUE(std::find(kLabels.begin(), kLabels.end(), e.alpha) != kLabels.end()) << e.alpha;
+      const shooting::Equilibrium ref = solver.solve(e.alpha, n, 2);
+      EXPECT_LT(relative(e.y_free, ref.y_free), 1e-10) << "mode " << n << " alpha " << e.alpha;
+      EXPECT_LT(relative(e.t_top, ref.t_top), 1e-10) << "mode " << n << " alpha " << e.alpha;
+      EXPECT_LT(relative(e.phi_top_deg, ref.phi_top_deg), 1e-10) << "mode " << n << " alpha " << e.alpha;
+      EXPECT_EQ(e.shape.size(), 201u);
+    }
+  }
+}
+
+TEST(BifurcationDiagram, AmplitudeGrowsLikeSquareRootNearTheBranchPoint) {
+  // Pitchfork normal form: alpha - alpha_n = c y^2 + O(y^4), so (alpha - alpha_n) / y^2 tends to a
+  // constant along the first points of each branch.
+  for (int n = 1; n <= 5; ++n) {
+    const DiagramBranch& b = paper_diagram().branches[n];
+    const double alpha_n = b.points[0].equilibrium.alpha;
+    const auto ratio = [&](std::size_t i) {
+      const shooting::Equilibrium& e = b.points[i].equilibrium;
+      return (e.alpha - alpha_n) / (e.y_free * e.y_free);
+    };
+    ASSERT_GT(b.points[1].equilibrium.y_free, 0.0);
+    EXPECT_LT(b.points[1].equilibrium.y_free, 2e-3);
+    EXPECT_LT(relative(ratio(1), ratio(2)), 0.02) << "mode " << n;
+  }
+}
+
+TEST(BifurcationDiagram, LabelJustAboveTheBranchPointIsFound) {
+  DiagramSettings s;
+  s.last_mode = 1;
+  s.alpha_max = 3.0;
+  const double a = linear::critical_alpha(1) * (1.0 + 1e-7);
+  s.labels = {a};
+  const auto uz = of_type(compute_diagram(s), SpecialType::Label);
+  ASSERT_EQ(uz.size(), 1u);
+  EXPECT_EQ(uz[0].equilibrium.alpha, a);
+  const shooting::Equilibrium ref = shooting::ShootingSolver().solve(a, 1, 2);
+  EXPECT_LT(relative(uz[0].equilibrium.y_free, ref.y_free), 1e-9);
+}
+
+TEST(BifurcationDiagram, ModeOneReachesAlphaTenThousandWithoutTheStepCollapsing) {
+  DiagramSettings s;
+  s.last_mode = 1;
+  s.alpha_max = 1e4;
+  s.labels = {1e4};
+  const BifurcationDiagram d = compute_diagram(s);
+  const DiagramBranch& b = d.branches.at(1);
+  EXPECT_LT(b.points.size(), 150u);
+  for (std::size_t i = 2; i + 1 < b.points.size(); ++i) EXPECT_GT(b.points[i].step, 1e-2) << i;
+  const auto uz = of_type(d, SpecialType::Label);
+  ASSERT_EQ(uz.size(), 1u);
+  const shooting::Equilibrium ref = shooting::ShootingSolver().solve(1e4, 1, 2);
+  EXPECT_LT(relative(uz[0].equilibrium.y_free, ref.y_free), 1e-10);
+  // Mode 1 tends to the horizontal chain: y_free -> 1.
+  EXPECT_GT(uz[0].equilibrium.y_free, 1.0 - 1e-6);
+}
+
+TEST(BifurcationDiagram, InvalidSettingsAreInputErrors) {
+  const auto fails = [](auto change) {
+    DiagramSettings s;
+    change(s);
+    EXPECT_THROW(validate(s), InputError);
+  };
+  fails([](DiagramSettings& s) { s.first_mode = 3, s.last_mode = 1; });
+  fails([](DiagramSettings& s) { s.first_mode = 0; });
+  fails([](DiagramSettings& s) { s.alpha_max = 0.0; });
+  fails([](DiagramSettings& s) { s.alpha_max = -5.0; });
+  fails([](DiagramSettings& s) { s.alpha_max = 50.0; });  // below alpha_5 = 55.7
+  fails([](DiagramSettings& s) { s.alpha_max = std::nan(""); });
+  fails([](DiagramSettings& s) { s.labels = {-1.0}; });
+  fails([](DiagramSettings& s) { s.labels = {300.0}; });
+  fails([](DiagramSettings& s) { s.labels = {std::nan("")}; });
+  fails([](DiagramSettings& s) { s.labels = {1.0}; });  // below alpha_1: no mode exists there
+  DiagramSettings ok;
+  EXPECT_NO_THROW(validate(ok));
+}
+
+}  // namespace
+}  // namespace helicoseir::continuation

@@ -1,0 +1,1 @@
+helicoseir_add_test(test_dynamics GeneralizedAlphaTest.cpp RotatingChainTest.cpp)

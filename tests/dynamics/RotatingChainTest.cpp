@@ -1,0 +1,119 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "ancf/ModalStability.hpp"
+#include "dynamics/RotatingChain.hpp"
+#include "dynamics/Simulation.hpp"
+
+namespace helicoseir::dynamics {
+namespace {
+
+constexpr int kElements = 32;
+
+TEST(GrowthRate, FitRecoversAnExponentialAndPredictionSolvesTheCharacteristicEquation) {
+  std::vector<double> t, a;
+  for (int k = 0; k < 400; ++k) {
+    t.push_back(0.01 * k);
+    a.push_back(-1e-6 * std::exp(3.7 * t.back()));
+  }
+  EXPECT_NEAR(fit_growth_rate(t, a, 1e-4, 1e-2), 3.7, 1e-10);
+  EXPECT_TRUE(std::isnan(fit_growth_rate(t, a, 1e-2, 1e-2)));
+  for (double lambda : {-115.5, -1.0, -400.0}) {
+    const double sigma = predicted_growth_rate(lambda, 10.0);
+    EXPECT_GT(sigma, 0.0);
+    EXPECT_NEAR(sigma * sigma + 10.0 * sigma + lambda, 0.0, 1e-10 * std::abs(lambda));
+  }
+}
+
+TEST(RotatingChain, ShapeModeCountsTheFormsOfTheStatics) {
+  const ancf::CableModel<2> model(paper_chain(20.0), kElements);
+  for (int mode : {1, 2, 3}) EXPECT_EQ(shape_mode(model, discrete_equilibrium(model, mode)), mode);
+}
+
+TEST(RotatingChain, UndampedEnergyIsConserved) {
+  // A softer chain (EA / (mu g l) = 1.3e3) so that the trapezoidal limit rho = 1, which keeps every axial
+  // vibration, can resolve them in a short test; conservation does not depend on EA.
+  ancf::CableParameters p = paper_chain(12.0);
+  p.axial_stiffness *= 1e-2;
+  const ancf::CableModel<2> model(p, 16);
+  const RotatingChain system(model, 0.0);
+  const Vector q_eq = discrete_equilibrium(model, 1);
+  // A lateral swing about the first form along its lowest eigenvector, 2 cm at the largest.
+  const auto modal = ancf::modal_analysis(model.tangent_stiffness(q_eq), model.mass(), -(144.0 + 9.81));
+  Vector shape = modal.eigenvectors.col(0);
+  shape *= 0.02 / shape.lpNorm<Eigen::Infinity>();
+  GeneralizedAlpha stepper(system, {.rho_infinity = 1.0, .newton_tolerance = 1e-12});
+  State s = stepper.initial_state(0.0, q_eq + shape, Vector::Zero(model.dof()));
+  const double e0 = total_energy(system, s);
+  const double swing = e0 - model.potential_energy(q_eq);  // energy of the motion about the equilibrium
+  double worst = 0.0;
+  integrate_fixed(stepper, s, 1.0, 2000,
+                  [&](const State& x) { worst = std::max(worst, std::abs(total_energy(system, x) - e0)); });
+  ASSERT_GT(swing, 0.0);
+  // Trapezoidal limit: bounded O(h^2) energy error; stated tolerance 1e-3 of the swing's energy.
+  EXPECT_LT(worst, 1e-3 * swing) << "swing energy " << swing;
+}
+
+TEST(RotatingChain, StaysAtTheFirstFormEquilibrium) {
+  const ancf::CableModel<2> model(paper_chain(12.0), kElements);
+  const RotatingChain system(model, 10.0);
+  const Vector q_eq = discrete_equilibrium(model, 1);
+  GeneralizedAlpha stepper(system, {.rho_infinity = 0.3, .newton_tolerance = 1e-10});
+  State s = stepper.initial_state(0.0, q_eq, Vector::Zero(model.dof()));
+  double drift = 0.0;
+  integrate_adaptive(stepper, s, 2.0, {.initial_step = 1e-3, .max_step = 0.02, .relative_tolerance = 1e-4},
+                     [&](const State& x) { drift = std::max(drift, (x.q - q_eq).lpNorm<Eigen::Infinity>()); });
+  // The static residual is 1e-10 relative: the chain may move by no more than that order, in m.
+  EXPECT_LT(drift, 1e-8);
+}
+
+// One run per paper case, shared by the checks on it.
+const ChainSimulation& paper_run(int mode) {
+  static const ChainSimulation second = [] {
+    ChainSimulationOptions o = paper_case(2);
+    o.elements = kElements;
+    o.duration = 4.5;
+    return simulate_chain(o);
+  }();
+  static const ChainSimulation third = [] {
+    ChainSimulationOptions o = paper_case(3);
+    o.elements = kElements;
+    o.duration = 4.0;
+    return simulate_chain(o);
+  }();
+  return mode == 2 ? second : third;
+}
+
+class PaperCase : public ::testing::TestWithParam<int> {};
+
+TEST_P(PaperCase, RunsAwayToTheFirstForm) {
+  const ChainSimulation& r = paper_run(GetParam());
+  EXPECT_EQ(r.unstable_directions, GetParam() - 1);
+  EXPECT_EQ(r.final_mode, 1);
+  EXPECT_NEAR(std::abs(r.y_free_final), r.y_free_mode1, 1e-4 * r.y_free_mode1);
+}
+
+TEST_P(PaperCase, EarlyGrowthMatchesTheLinearPrediction) {
+  const ChainSimulation& r = paper_run(GetParam());
+  ASSERT_TRUE(std::isfinite(r.growth_rate_measured));
+  EXPECT_NEAR(r.growth_rate_measured, r.growth_rate_predicted, 0.05 * r.growth_rate_predicted);
+}
+
+TEST_P(PaperCase, DampedEnergyDecreasesMonotonically) {
+  const ChainSimulation& r = paper_run(GetParam());
+  double largest_increase = -1.0;
+  const double scale = std::abs(r.samples.front().energy);
+  for (std::size_t k = 1; k < r.samples.size(); ++k) {
+    largest_increase = std::max(largest_increase, r.samples[k].energy - r.samples[k - 1].energy);
+  }
+  // Rayleigh damping removes gamma v^T M v >= 0, which vanishes at the start (v = 0): there the sampled
+  // energy may tick up by the integration and interpolation error, stated bound 1e-7 of |E(0)|.
+  EXPECT_LT(largest_increase, 1e-7 * scale);
+  EXPECT_LT(r.samples.back().energy, r.samples.front().energy);
+}
+
+INSTANTIATE_TEST_SUITE_P(SecondAndThirdForm, PaperCase, ::testing::Values(2, 3));
+
+}  // namespace
+}  // namespace helicoseir::dynamics
