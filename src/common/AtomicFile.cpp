@@ -22,13 +22,16 @@ fs::path temporary_sibling(const fs::path& path) {
   return path.parent_path() / name;
 }
 
-// The temporary being written, for the signal handler: Ctrl-C removes it and leaves the previous
-// version of the target untouched.
-char g_in_flight[4096];
-volatile std::sig_atomic_t g_has_in_flight = 0;
+// The temporaries being written, for the signal handler: Ctrl-C removes them and leaves the previous
+// versions of the targets untouched. Fixed slots, because a signal handler may not allocate.
+constexpr int kSlots = 8;
+char g_in_flight[kSlots][4096];
+volatile std::sig_atomic_t g_slot_used[kSlots] = {};
 
 extern "C" void remove_in_flight_and_reraise(int signal) {
-  if (g_has_in_flight) ::unlink(g_in_flight);
+  for (int i = 0; i < kSlots; ++i) {
+    if (g_slot_used[i]) ::unlink(g_in_flight[i]);
+  }
   std::signal(signal, SIG_DFL);
   std::raise(signal);
 }
@@ -46,14 +49,17 @@ void install_interrupt_handlers() {
 TemporaryFile::TemporaryFile(const fs::path& target) : target_(target), path_(temporary_sibling(target)) {
   install_interrupt_handlers();
   const std::string text = path_.string();
-  if (text.size() < sizeof g_in_flight) {
-    std::memcpy(g_in_flight, text.c_str(), text.size() + 1);
-    g_has_in_flight = 1;
+  for (int i = 0; i < kSlots && text.size() < sizeof g_in_flight[i]; ++i) {
+    if (g_slot_used[i]) continue;
+    std::memcpy(g_in_flight[i], text.c_str(), text.size() + 1);
+    g_slot_used[i] = 1;
+    slot_ = i;
+    break;
   }
 }
 
 TemporaryFile::~TemporaryFile() {
-  g_has_in_flight = 0;
+  if (slot_ >= 0) g_slot_used[slot_] = 0;
   if (!committed_) {
     std::error_code ignored;
     fs::remove(path_, ignored);

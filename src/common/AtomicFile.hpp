@@ -23,6 +23,7 @@ class TemporaryFile {
   std::filesystem::path target_;
   std::filesystem::path path_;
   bool committed_ = false;
+  int slot_ = -1;  // the signal handler's record of this file
 };
 
 // Writes `path` through `fill`; throws InputError when the folder is not writable.

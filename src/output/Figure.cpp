@@ -1,6 +1,7 @@
 #include "output/Figure.hpp"
 
 #include <cstdlib>
+#include <memory>
 #include <gnuplot-iostream.h>
 
 #include "common/AtomicFile.hpp"
@@ -19,22 +20,31 @@ namespace {
 
 bool gnuplot_available() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
 
-// Renders the script into `target` through a temporary file, renamed only if gnuplot produced it.
-bool render_one(const fs::path& dir, const Figure& f, const std::string& terminal, const std::string& ext) {
-  TemporaryFile tmp(dir / (f.name + ext));
-  {
-    Gnuplot gp("gnuplot 1>&2");
-    gp << "cd '" << dir.string() << "'\n"
-       << "set terminal " << terminal << " size " << f.width << "," << f.height << "\n"
-       << "set output '" << tmp.path().filename().string() << "'\n"
-       << "load '" << f.name << ".gp'\n"
-       << "set output\n";
+// One terminal's rendering, running in its own gnuplot process into a temporary file.
+class Rendering {
+ public:
+  Rendering(const fs::path& dir, const Figure& f, const std::string& terminal, const std::string& ext)
+      : tmp_(dir / (f.name + ext)), gnuplot_(std::make_unique<Gnuplot>("gnuplot 1>&2")) {
+    *gnuplot_ << "cd '" << dir.string() << "'\n"
+              << "set terminal " << terminal << " size " << f.width << "," << f.height << "\n"
+              << "set output '" << tmp_.path().filename().string() << "'\n"
+              << "load '" << f.name << ".gp'\n"
+              << "set output\n";
+    gnuplot_->flush();
   }
-  std::error_code ec;
-  if (!fs::exists(tmp.path()) || fs::file_size(tmp.path(), ec) == 0) return false;
-  tmp.commit();
-  return true;
-}
+  // Waits for gnuplot and renames the file over the target if it was produced.
+  bool finish() {
+    gnuplot_.reset();
+    std::error_code ec;
+    if (!fs::exists(tmp_.path()) || fs::file_size(tmp_.path(), ec) == 0) return false;
+    tmp_.commit();
+    return true;
+  }
+
+ private:
+  TemporaryFile tmp_;
+  std::unique_ptr<Gnuplot> gnuplot_;
+};
 
 }  // namespace
 
@@ -44,9 +54,12 @@ bool render(const fs::path& dir, const Figure& f) {
                         "# " + f.name + ": choose a terminal and output, then `load '" + f.name + ".gp'`\n" +
                             figure_preamble() + f.script);
   if (!gnuplot_available()) return false;
-  const bool png = render_one(dir, f, "pngcairo enhanced font 'Sans,12'", ".png");
-  const bool svg = render_one(dir, f, "svg enhanced font 'Sans,12' background rgb 'white'", ".svg");
-  return png && svg;
+  // PNG and SVG render concurrently, one gnuplot each.
+  Rendering png(dir, f, "pngcairo enhanced font 'Sans,12'", ".png");
+  Rendering svg(dir, f, "svg enhanced font 'Sans,12' background rgb 'white'", ".svg");
+  const bool png_done = png.finish();
+  const bool svg_done = svg.finish();
+  return png_done && svg_done;
 }
 
 }  // namespace helicoseir::output
