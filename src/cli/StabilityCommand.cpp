@@ -77,10 +77,30 @@ nlohmann::ordered_json point_json(const ancf::EquilibriumStability& r, const Sta
   return j;
 }
 
+std::string flags(const ancf::EquilibriumStability& p) {
+  std::string f;
+  auto add = [&](const char* flag) {
+    if (!f.empty()) f.push_back(';');
+    f.append(flag);
+  };
+  for (const auto& w : p.warnings) {
+    if (w.find("locking") != std::string::npos) add("locking");
+    if (w.find("eigen-solver") != std::string::npos) add("count_mismatch");
+    if (w.find("sign changes") != std::string::npos) add("shape_mismatch");
+  }
+  return f;
+}
+
 int run_point(const StabilityOptions& o) {
   const ancf::AnalysisOptions analysis = analysis_options(o);
   const double alpha = o.input.resolved_alpha();
   const ancf::EquilibriumStability r = analyze_point(alpha, *o.mode, analysis);
+  // Locking of the default element is a numerical failure; with --pointwise-strain it is what was asked for.
+  if (!o.pointwise_strain && flags(r).find("locking") != std::string::npos) {
+    throw ConvergenceError("the ANCF equilibrium at alpha = " + format_number(alpha, 6) + ", mode " +
+                           std::to_string(*o.mode) + " with " + std::to_string(o.elements) +
+                           " elements is not trustworthy: " + r.warnings.front());
+  }
   for (const auto& w : r.warnings) std::cerr << "helicoseir: warning: " << w << '\n';
   const nlohmann::ordered_json j = point_json(r, o, analysis);
   if (o.json) {
@@ -89,17 +109,6 @@ int run_point(const StabilityOptions& o) {
     for (const auto& [key, value] : j.items()) std::cout << key << " = " << value << '\n';
   }
   return 0;
-}
-
-std::string flags(const ancf::EquilibriumStability& p) {
-  std::string f;
-  auto add = [&](const char* flag) { f += (f.empty() ? "" : ";") + std::string(flag); };
-  for (const auto& w : p.warnings) {
-    if (w.find("locking") != std::string::npos) add("locking");
-    if (w.find("eigen-solver") != std::string::npos) add("count_mismatch");
-    if (w.find("sign changes") != std::string::npos) add("shape_mismatch");
-  }
-  return f;
 }
 
 std::string stability_csv(const std::vector<ancf::BranchStability>& branches, const StabilityOptions& o) {
@@ -160,16 +169,23 @@ output::Figure diagram_figure(const std::vector<ancf::BranchStability>& branches
   output::Figure f;
   f.name = "diagram_stability";
   f.data = {{"diagram_stable.csv", stable}, {"diagram_unstable.csv", unstable}};
-  f.script =
-      "set title 'Planar equilibria and their ANCF stability (mirror branches -y drawn alike)'\n"
-      "set xlabel 'alpha = omega^2 l / g'\nset ylabel 'free-end radius y_{free} / l'\n"
-      "set key top left\n"
-      "plot 'diagram_stable.csv' using 2:3:1 with lines lw 2.5 lc variable notitle, \\\n"
-      "     '' using 2:(-$3):1 with lines lw 2.5 lc variable notitle, \\\n"
-      "     'diagram_unstable.csv' using 2:3:1 with lines lw 1.5 dt 2 lc variable notitle, \\\n"
-      "     '' using 2:(-$3):1 with lines lw 1.5 dt 2 lc variable notitle, \\\n"
-      "     keyentry with lines lw 2.5 lc 'black' title 'stable (no negative eigenvalue)', \\\n"
-      "     keyentry with lines lw 1.5 dt 2 lc 'black' title 'unstable; colour = mode (0: vertical)'\n";
+  std::ostringstream s;
+  s << "set title 'Planar equilibria and their ANCF stability (mirror branches -y drawn alike)'\n"
+       "set xlabel 'alpha = omega^2 l / g'\nset ylabel 'free-end radius y_{free} / l'\n"
+       "set key at graph 0.97, graph 0.92 right top box opaque\nplot ";
+  for (const auto& b : branches) {
+    if (b.points.empty()) continue;
+    const std::string colour = b.mode == 0 ? "'black'" : std::to_string(b.mode);
+    const std::string title = b.mode == 0 ? "vertical state" : "mode " + std::to_string(b.mode);
+    const std::string pick = "($1==" + std::to_string(b.mode) + " ? ";
+    s << "'diagram_stable.csv' using 2:" << pick << "$3 : NaN) with lines lw 2.5 lc " << colour << " title '"
+      << title << "', '' using 2:" << pick << "-$3 : NaN) with lines lw 2.5 lc " << colour << " notitle, "
+      << "'diagram_unstable.csv' using 2:" << pick << "$3 : NaN) with lines lw 1.5 dt 2 lc " << colour
+      << " notitle, '' using 2:" << pick << "-$3 : NaN) with lines lw 1.5 dt 2 lc " << colour << " notitle, \\\n  ";
+  }
+  s << "keyentry with lines lw 2.5 lc 'gray40' title 'stable (solid)', "
+       "keyentry with lines lw 1.5 dt 2 lc 'gray40' title 'unstable (dashed)'\n";
+  f.script = s.str();
   return f;
 }
 
