@@ -6,8 +6,13 @@
 #include <sstream>
 
 #include "cli/Commands.hpp"
+#include "cli/CompareCommand.hpp"
+#include "cli/DiagramCommand.hpp"
 #include "cli/Serialize.hpp"
+#include "cli/SimulateCommand.hpp"
+#include "cli/StabilityCommand.hpp"
 #include "common/AtomicFile.hpp"
+#include "common/Errors.hpp"
 #include "common/Format.hpp"
 #include "common/Progress.hpp"
 #include "linear/BesselLinearization.hpp"
@@ -26,6 +31,8 @@ struct PaperCase {
   double omega;  // rad/s
 };
 constexpr PaperCase kPaperCases[] = {{14.7, 2, 12.0}, {40.8, 3, 20.0}};
+constexpr double kDiagramAlphaMax = 60.0;  // past alpha_5 = 55.73, so that all five modes appear
+constexpr double kSimulatedTime = 10.0;  // s: long enough for the damped runaway to settle on form 1
 
 std::string critical_section(const fs::path& out) {
   const PhysicalScales scales;
@@ -81,6 +88,85 @@ std::string paper_shapes_section(const fs::path& out) {
   return md.str() + "\n![paper shapes](paper_shapes.png)\n\n";
 }
 
+// Silences a stage's stdout (its summary), since reproduce reports through report.md.
+class StdoutSilencer {
+ public:
+  StdoutSilencer() : saved_(std::cout.rdbuf(nullptr)) {}
+  ~StdoutSilencer() { std::cout.rdbuf(saved_); }
+  StdoutSilencer(const StdoutSilencer&) = delete;
+  StdoutSilencer& operator=(const StdoutSilencer&) = delete;
+
+ private:
+  std::streambuf* saved_;
+};
+
+// A failing stage fails the whole reproduction, naming the stage.
+void run_stage(const std::string& name, int exit_code) {
+  if (exit_code != 0) {
+    throw ConvergenceError("reproduce: the " + name + " stage failed with exit code " + std::to_string(exit_code));
+  }
+}
+
+std::string diagram_section(const fs::path& out, bool quiet) {
+  DiagramOptions d;
+  d.modes = "1-5";
+  d.alpha_max = kDiagramAlphaMax;
+  for (const PaperCase& c : kPaperCases) d.at.push_back(c.alpha);
+  d.out = (out / "diagram").string();
+  d.quiet = quiet;
+  const StdoutSilencer silence;
+  run_stage("diagram", run_diagram(d));
+  return "## Bifurcation diagram\n\nModes 1-5 by pseudo-arclength continuation to alpha = 60 (mode 5 is born at "
+         "alpha_5 = 55.73, beyond the paper's range of 50), branch points on the vertical state, the paper's two cases "
+         "labelled ([branches.csv](diagram/branches.csv), "
+         "[special_points.csv](diagram/special_points.csv)).\n\n![diagram](diagram/diagram.png)\n\n"
+         "![shapes at the labelled points](diagram/shapes.png)\n\n";
+}
+
+std::string stability_section(const fs::path& out, bool quiet) {
+  StabilityOptions s;
+  s.modes = "1-5";
+  s.alpha_max = 50.0;
+  s.out = (out / "stability").string();
+  s.quiet = quiet;
+  const StdoutSilencer silence;
+  run_stage("stability", run_stability(s));
+  return "## Modal stability (ANCF, 64 elements)\n\nEvery branch to alpha = 50 and the paper's cases: number of "
+         "unstable directions, eigenvalues, unstable eigenvectors ([report](stability/report.md), "
+         "[stability.csv](stability/stability.csv)). Stable parts solid, unstable dashed.\n\n"
+         "![stability diagram](stability/diagram_stability.png)\n\n![eigenvalues](stability/eigenvalues.png)\n\n"
+         "![unstable eigenvectors](stability/unstable_modes.png)\n\n";
+}
+
+std::string simulation_section(const fs::path& out) {
+  std::ostringstream md;
+  md << "## Dynamics: the paper's Figs. 4 and 5\n\nDamped (gamma = 10 1/s) rotating-frame dynamics of the ANCF "
+        "chain (E = 1e10 Pa) started at rest from the higher forms.\n\n";
+  const StdoutSilencer silence;
+  for (const PaperCase& c : kPaperCases) {
+    const std::string folder = "simulation_mode" + std::to_string(c.mode);
+    run_stage("simulation", run_simulate(paper_simulation(c.mode, (out / folder).string(), kSimulatedTime)));
+    md << "### Form " << c.mode << ", omega = " << c.omega << " rad/s\n\n[summary.json](" << folder
+       << "/summary.json)\n\n![frames](" << folder << "/frames.png)\n\n![history](" << folder << "/history.png)\n\n";
+  }
+  return md.str();
+}
+
+std::string comparison_section(const fs::path& out, const std::string& data, bool quiet) {
+  if (!fs::exists(data)) {
+    return "## Comparison with data\n\nSkipped: the data file `" + data + "` does not exist (give `--data FILE`).\n\n";
+  }
+  CompareOptions c;
+  c.data = data;
+  c.out = (out / "comparison").string();
+  c.quiet = quiet;
+  const StdoutSilencer silence;
+  run_stage("comparison", run_compare(c));
+  return "## Comparison with data\n\nThe model against the points of `" + fs::path(data).filename().string() +
+         "` ([residuals.csv](comparison/residuals.csv)).\n\n![comparison](comparison/comparison.png)\n\n";
+}
+
+
 }  // namespace
 
 int run_reproduce(const ReproduceOptions& o) {
@@ -94,6 +180,14 @@ int run_reproduce(const ReproduceOptions& o) {
   report += critical_section(out);
   progress.update("paper cases");
   report += paper_shapes_section(out);
+  progress.update("bifurcation diagram");
+  report += diagram_section(out, true);
+  progress.update("stability of every branch");
+  report += stability_section(out, true);
+  progress.update("simulations of the paper's Figs. 4 and 5");
+  report += simulation_section(out);
+  progress.update("comparison with data");
+  report += comparison_section(out, o.data, true);
   write_file_atomically(out / "report.md", report);
   progress.finish();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -105,6 +199,7 @@ void register_reproduce(CLI::App& app, Action& action) {
   auto options = std::make_shared<ReproduceOptions>();
   auto* cmd = app.add_subcommand("reproduce", "Run the paper end to end: tables, figures and report.md in one folder");
   cmd->add_option("--out", options->out, "output folder (created if needed)");
+  cmd->add_option("--data", options->data, "comparison data CSV (default: the shipped example)");
   cmd->add_flag("--quiet", options->quiet, "no progress on stderr");
   cmd->callback([options, &action] { action = [options] { return run_reproduce(*options); }; });
 }

@@ -5,6 +5,7 @@ namespace helicoseir::cli {
 
 struct ReproduceOptions {
   std::string out = "results";
+  std::string data = HELICOSEIR_EXAMPLE_DATA;  // comparison data
   bool quiet = false;
 };
 

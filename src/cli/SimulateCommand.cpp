@@ -38,6 +38,7 @@ dynamics::ChainSimulationOptions run_options(const SimulateOptions& o) {
   r.duration = o.time;
   r.perturbation = o.perturb;
   r.sample_interval = std::min(0.01, o.time);
+  dynamics::validate(r);
   return r;
 }
 
@@ -92,6 +93,7 @@ output::Figure frames_figure(const std::string& data, const std::string& caption
              "set ylabel 'x, depth below the fixed top (m)'\n"
              "set yrange [*:*] reverse\n"
              "set size ratio -1\n"
+             "set offsets graph 0.03, graph 0.03, graph 0.03, graph 0.03\n"
              "set cblabel 't (s)'\n"
              "set palette defined (0 '#1f3a93', 0.5 '#2ca25f', 1 '#e6550d')\n"
              "set key off\n"
@@ -107,7 +109,7 @@ output::Figure history_figure(const std::string& data, const std::string& captio
   std::ostringstream s;
   s << "set multiplot layout 2,1 title '" << caption << "' noenhanced\n"
     << "set xlabel 't (s)'\nset ylabel 'free-end radius y (m)'\n"
-    << "set key bottom left noenhanced\nset yrange [-1.15 * " << format_number(y_mode1) << ":1.15 * "
+    << "set key right center noenhanced\nset yrange [-1.15 * " << format_number(y_mode1) << ":1.15 * "
     << format_number(y_mode1) << "]\n"
     << "plot 'history.csv' using 1:3 with lines lw 2 title 'free end', " << format_number(y_mode1)
     << " with lines dt 2 lc rgb '#888888' title 'first-form statics +-y_free', " << format_number(-y_mode1)
@@ -235,13 +237,11 @@ void register_simulate(CLI::App& app, Action& action) {
   o->input.add_options(cmd);
   cmd->add_option("--mode", o->mode, "start form n >= 1; needs alpha > alpha_n")->check(CLI::Range(1, 1000));
   cmd->add_option("--time", o->time, "simulated time T in s (> 0)")->check(kPositive)->required();
-  cmd->add_option("--damping", o->damping, "Rayleigh damping gamma in 1/s (>= 0; default 10 as in the paper)")
-      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--damping", o->damping, "Rayleigh damping gamma in 1/s (>= 0; default 10 as in the paper)");
   cmd->add_option("--elements", o->elements, "ANCF elements, 2 to 2000 (default 32)");
   cmd->add_option("--perturb", o->perturb,
                   "start at the discrete equilibrium displaced by EPS * l along the most unstable eigenvector "
-                  "(max |y| = 1), |EPS| <= 0.5; 0 (default): the paper's start, the shooting shape")
-      ->check(CLI::Range(-0.5, 0.5));
+                  "(max |y| = 1), |EPS| <= 0.5; 0 (default): the paper's start, the shooting shape");
   cmd->add_option("--density", o->density, "linear density mu in kg/m (> 0; default 0.0785: steel, A = 1e-5 m^2)")
       ->check(kPositive);
   cmd->add_option("--ea", o->ea, "axial stiffness EA in N (> 0; default 1e5: E = 1e10 Pa, A = 1e-5 m^2)")

@@ -21,24 +21,6 @@ double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-void validate(const ChainSimulationOptions& o) {
-  const auto reject = [](const std::string& what) { throw InputError(what); };
-  std::ostringstream m;
-  if (!(o.duration > 0.0) || !std::isfinite(o.duration)) {
-    m << "duration = " << o.duration << " is out of range: it must be > 0";
-    reject(m.str());
-  }
-  if (!(o.sample_interval > 0.0) || !(o.sample_interval <= o.duration)) {
-    m << "sample interval = " << o.sample_interval << " is out of range: it must lie in (0, duration = "
-      << o.duration << "]";
-    reject(m.str());
-  }
-  if (!std::isfinite(o.perturbation) || std::abs(o.perturbation) > 0.5) {
-    m << "perturbation = " << o.perturbation << " is out of range: |EPS| <= 0.5 (a fraction of the length)";
-    reject(m.str());
-  }
-}
-
 // Most unstable (lowest) eigenpair of K v = lambda M v at q, the vector scaled to max |y| = 1 with a
 // non-negative free-end y so that the sign of a perturbation means the same thing on every mesh.
 struct UnstableDirection {
@@ -57,16 +39,36 @@ UnstableDirection lowest_mode(const ancf::CableModel<2>& model, const Vector& q)
   d.lambda = modal.eigenvalues.front();
   d.unstable = modal.unstable_count;
   d.m_normalized = modal.eigenvectors.col(0);
-  double largest = 0.0;
-  for (const auto& point : model.centerline(d.m_normalized, 8)) largest = std::max(largest, std::abs(point[1]));
-  d.scale = largest * (free_end_radius(model, d.m_normalized) < 0.0 ? -1.0 : 1.0);
-  d.m_normalized /= (d.scale < 0.0 ? -1.0 : 1.0);
-  d.scale = std::abs(d.scale);
+  if (free_end_radius(model, d.m_normalized) < 0.0) d.m_normalized = -d.m_normalized;
+  d.scale = 0.0;
+  for (const auto& point : model.centerline(d.m_normalized, 8)) d.scale = std::max(d.scale, std::abs(point[1]));
   d.shape = d.m_normalized / d.scale;
   return d;
 }
 
 }  // namespace
+
+void validate(const ChainSimulationOptions& o) {
+  const auto reject = [](const std::string& what) { throw InputError(what); };
+  std::ostringstream m;  // at most one message: each branch throws
+  if (!(o.duration > 0.0) || !std::isfinite(o.duration)) {
+    m << "duration = " << o.duration << " is out of range: it must be > 0";
+    reject(m.str());
+  }
+  if (!(o.sample_interval > 0.0) || !(o.sample_interval <= o.duration)) {
+    m << "sample interval = " << o.sample_interval << " is out of range: it must lie in (0, duration = "
+      << o.duration << "]";
+    reject(m.str());
+  }
+  if (!(o.damping >= 0.0) || !std::isfinite(o.damping)) {
+    m << "damping gamma = " << o.damping << " is out of range: it must be >= 0 (1/time)";
+    reject(m.str());
+  }
+  if (!std::isfinite(o.perturbation) || std::abs(o.perturbation) > 0.5) {
+    m << "perturbation = " << o.perturbation << " is out of range: |EPS| <= 0.5 (a fraction of the length)";
+    reject(m.str());
+  }
+}
 
 ancf::CableParameters paper_chain(double omega) {
   constexpr double kYoungModulus = 1e10, kSteelDensity = 7850.0, kArea = 1e-5;
@@ -109,8 +111,8 @@ ChainSimulation simulate_chain(const ChainSimulationOptions& o, const ProgressCa
   const Vector plain_start = shooting_shape(model, o.mode);
   result.start_equilibrium = ancf::solve_static(model, plain_start).q;
   result.y_free_start_equilibrium = free_end_radius(model, result.start_equilibrium);
-  result.y_free_mode1 =
-      o.mode == 1 ? std::abs(result.y_free_start_equilibrium) : std::abs(free_end_radius(model, discrete_equilibrium(model, 1)));
+  const Vector first_form = o.mode == 1 ? result.start_equilibrium : discrete_equilibrium(model, 1);
+  result.y_free_mode1 = std::abs(free_end_radius(model, first_form));
 
   const UnstableDirection direction = lowest_mode(model, result.start_equilibrium);
   result.lowest_eigenvalue = direction.lambda;

@@ -23,8 +23,8 @@ struct ChainSimulationOptions {
   double perturbation = 0.0;
   double sample_interval = 0.01;  // output times
   // Strong high-frequency dissipation and a loose local tolerance on the node positions: the lateral
-  // motion is slow and smooth, and the measured quantities (growth rate, final radius) change by less
-  // than 1e-4 relative when the tolerance is tightened a hundredfold (see README).
+  // motion is slow and smooth. Tightening the tolerance a hundredfold moves the measured growth rate by
+  // 0.2% and the final radius by 1e-7 relative (paper cases, 32 elements).
   GeneralizedAlphaOptions stepper{.rho_infinity = 0.3, .newton_tolerance = 1e-8};
   StepControl control{.initial_step = 1e-4, .max_step = 0.02, .relative_tolerance = 1e-4,
                       .absolute_tolerance = 1e-7};
@@ -64,6 +64,9 @@ ancf::CableParameters paper_chain(double omega);
 ChainSimulationOptions paper_case(int mode);
 
 using ProgressCallback = std::function<void(double t)>;
+
+// InputError naming the first option out of range (duration, sample interval, damping, perturbation).
+void validate(const ChainSimulationOptions& options);
 
 // Throws InputError when the mode does not exist at the cable's alpha, ConvergenceError when statics,
 // eigen-solver or time integration fail.

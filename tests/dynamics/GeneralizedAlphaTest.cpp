@@ -83,22 +83,24 @@ TEST(GeneralizedAlpha, UndampedPendulumConservesEnergyWithoutDrift) {
   const Pendulum system(w, 0.0);
   // Trapezoidal limit (rho = 1): no algorithmic dissipation. Swing of 2 rad, about 13 periods: the energy
   // error must stay bounded (no drift) and shrink like h^2 ~ rtol^(2/3) as the tolerance is tightened.
-  const auto worst_error = [&](double rtol, double t_from, double t_to) {
+  // Largest relative energy error before and after t_split, integrating to t_end.
+  const auto worst_errors = [&](double rtol, double t_split, double t_end) {
     GeneralizedAlpha stepper(system, {.rho_infinity = 1.0});
     State s = stepper.initial_state(0.0, Vector::Constant(1, 2.0), Vector::Zero(1));
     const double e0 = total_energy(system, s);
-    double worst = 0.0;
-    integrate_adaptive(stepper, s, t_to, {.relative_tolerance = rtol, .absolute_tolerance = rtol}, [&](const State& x) {
-      if (x.t >= t_from) worst = std::max(worst, std::abs(total_energy(system, x) - e0) / e0);
+    std::pair<double, double> worst{0.0, 0.0};
+    const StepControl control{.relative_tolerance = rtol, .absolute_tolerance = rtol};
+    integrate_adaptive(stepper, s, t_end, control, [&](const State& x) {
+      double& w = x.t < t_split ? worst.first : worst.second;
+      w = std::max(w, std::abs(total_energy(system, x) - e0) / e0);
     });
     return worst;
   };
-  const double early = worst_error(1e-7, 0.0, 8.0);
-  const double late = worst_error(1e-7, 34.0, 42.0);
+  const auto [early, late] = worst_errors(1e-7, 8.0, 42.0);
   EXPECT_LT(early, 3e-5);
   EXPECT_LT(late, 1.2 * early);
-  const double tight = worst_error(1e-9, 0.0, 42.0);
-  EXPECT_NEAR(std::log10(worst_error(1e-7, 0.0, 42.0) / tight), 2.0 * 2.0 / 3.0, 0.2);
+  const double tight = worst_errors(1e-9, 8.0, 8.0).first;
+  EXPECT_NEAR(std::log10(early / tight), 2.0 * 2.0 / 3.0, 0.2);
 }
 
 TEST(GeneralizedAlpha, DampedPendulumLosesEnergyMonotonically) {

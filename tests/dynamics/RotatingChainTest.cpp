@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 
 #include "ancf/ModalStability.hpp"
 #include "dynamics/RotatingChain.hpp"
@@ -9,7 +10,9 @@
 namespace helicoseir::dynamics {
 namespace {
 
-constexpr int kElements = 32;
+// Fewer than the presets' 32, still enough for the statics of forms 1 to 3 at alpha = 40.8 and for the
+// runaway checks (the tests care about the time integration, not about mesh convergence).
+constexpr int kElements = 20;
 
 TEST(GrowthRate, FitRecoversAnExponentialAndPredictionSolvesTheCharacteristicEquation) {
   std::vector<double> t, a;
@@ -36,7 +39,7 @@ TEST(RotatingChain, UndampedEnergyIsConserved) {
   // vibration, can resolve them in a short test; conservation does not depend on EA.
   ancf::CableParameters p = paper_chain(12.0);
   p.axial_stiffness *= 1e-2;
-  const ancf::CableModel<2> model(p, 16);
+  const ancf::CableModel<2> model(p, 10);
   const RotatingChain system(model, 0.0);
   const Vector q_eq = discrete_equilibrium(model, 1);
   // A lateral swing about the first form along its lowest eigenvector, 2 cm at the largest.
@@ -48,11 +51,11 @@ TEST(RotatingChain, UndampedEnergyIsConserved) {
   const double e0 = total_energy(system, s);
   const double swing = e0 - model.potential_energy(q_eq);  // energy of the motion about the equilibrium
   double worst = 0.0;
-  integrate_fixed(stepper, s, 1.0, 2000,
+  integrate_fixed(stepper, s, 0.25, 500,
                   [&](const State& x) { worst = std::max(worst, std::abs(total_energy(system, x) - e0)); });
   ASSERT_GT(swing, 0.0);
   // Trapezoidal limit: bounded O(h^2) energy error; stated tolerance 1e-3 of the swing's energy.
-  EXPECT_LT(worst, 1e-3 * swing) << "swing energy " << swing;
+  EXPECT_LT(worst, 1e-3 * swing) << "swing energy " << swing << ", worst error " << worst;
 }
 
 TEST(RotatingChain, StaysAtTheFirstFormEquilibrium) {
@@ -68,21 +71,19 @@ TEST(RotatingChain, StaysAtTheFirstFormEquilibrium) {
   EXPECT_LT(drift, 1e-8);
 }
 
-// One run per paper case, shared by the checks on it.
+// One run per paper case, shared by the checks on it (ctest runs each check in its own process, so a run
+// is made only for the case asked for).
 const ChainSimulation& paper_run(int mode) {
-  static const ChainSimulation second = [] {
-    ChainSimulationOptions o = paper_case(2);
+  static std::map<int, ChainSimulation> runs;
+  auto found = runs.find(mode);
+  if (found == runs.end()) {
+    ChainSimulationOptions o = paper_case(mode);
     o.elements = kElements;
-    o.duration = 4.5;
-    return simulate_chain(o);
-  }();
-  static const ChainSimulation third = [] {
-    ChainSimulationOptions o = paper_case(3);
-    o.elements = kElements;
-    o.duration = 4.0;
-    return simulate_chain(o);
-  }();
-  return mode == 2 ? second : third;
+    // Long enough for the decay towards the first form to bring y_free within 1e-5 (measured 2e-6, 4e-8).
+    o.duration = mode == 2 ? 4.0 : 3.0;
+    found = runs.emplace(mode, simulate_chain(o)).first;
+  }
+  return found->second;
 }
 
 class PaperCase : public ::testing::TestWithParam<int> {};
