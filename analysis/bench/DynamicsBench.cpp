@@ -1,5 +1,6 @@
-// The paper's simulation of the third form (omega = 20 rad/s, 32 elements, 3 s of damped motion), in
-// units of one discrete equilibrium (shooting shape refined by the static Newton solve) of the same cable.
+// The paper's simulations (32 elements, E = 1e10 Pa, gamma = 10 1/s), in units of one discrete equilibrium
+// (shooting shape refined by the static Newton solve) of the same cable, with the real-time factor.
+// BM_PaperSimulation/2 is issue 5's benchmark: form 2 at omega = 12 rad/s, 3 s simulated.
 #include "Baseline.hpp"
 #include "dynamics/Simulation.hpp"
 
@@ -7,18 +8,24 @@ namespace helicoseir::bench {
 namespace {
 
 void BM_PaperSimulation(benchmark::State& state) {
-  const dynamics::ChainSimulationOptions options = dynamics::paper_case(3);
+  const int mode = static_cast<int>(state.range(0));
+  dynamics::ChainSimulationOptions options = dynamics::paper_case(mode);
+  options.duration = 3.0;
   const ancf::CableModel<2> model(options.cable, options.elements);
-  const double equilibrium_seconds = seconds_per_call([&] { return dynamics::discrete_equilibrium(model, 3)(0); });
-  long steps = 0;
+  const double equilibrium_seconds = seconds_per_call([&] { return dynamics::discrete_equilibrium(model, mode)(0); });
+  dynamics::IntegrationStats stats;
+  const double start = cpu_seconds();
   run_against_baseline(state, "equilibria", equilibrium_seconds, [&] {
     const dynamics::ChainSimulation run = dynamics::simulate_chain(options);
-    steps = run.stats.steps;
+    stats = run.stats;
     return run.final_mode;
   });
-  state.counters["steps"] = static_cast<double>(steps);
+  const double per_run = (cpu_seconds() - start) / static_cast<double>(state.iterations());
+  state.counters["steps"] = static_cast<double>(stats.steps);
+  state.counters["newton_iterations"] = static_cast<double>(stats.newton_iterations);
+  state.counters["real_time_factor"] = options.duration / per_run;
 }
-BENCHMARK(BM_PaperSimulation)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PaperSimulation)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace helicoseir::bench

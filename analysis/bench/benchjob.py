@@ -59,11 +59,6 @@ def auto_fortran_seconds(out):
         return json.load(f)["fortran_seconds"]
 
 
-def has_diagram(binary):
-    listing = subprocess.run([binary, "--help"], capture_output=True, text=True, check=True).stdout
-    return any(line.split()[:1] == ["diagram"] for line in listing.splitlines())
-
-
 def diagram_command(binary, job, outdir):
     return [binary, "diagram", "--modes", "1-%d" % job.modes, "--alpha-max", repr(job.alpha_max),
             "--at", job.at_option(), "--out", outdir, "--quiet"]

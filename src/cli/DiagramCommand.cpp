@@ -50,7 +50,7 @@ std::map<double, std::vector<int>> labelled_modes(const BifurcationDiagram& d) {
   return panels;
 }
 
-std::string summary(const BifurcationDiagram& d, double seconds, const std::string& out, bool shapes) {
+std::string summary(const BifurcationDiagram& d, double seconds, const std::string& out, bool shapes, bool drawn) {
   std::map<SpecialType, int> count;
   for (const auto& p : d.special_points) ++count[p.type];
   std::ostringstream s;
@@ -58,8 +58,8 @@ std::string summary(const BifurcationDiagram& d, double seconds, const std::stri
   s << "diagram: " << d.branches.size() << " branches (vertical state and " << d.branches.size() - 1
     << " modes), " << d.point_count() << " points, " << count[SpecialType::BranchPoint] << " BP, "
     << count[SpecialType::Fold] << " LP, " << count[SpecialType::Label] << " UZ in " << seconds << " s; wrote "
-    << out << "/{branches.csv,special_points.csv,diagram.png,diagram.svg" << (shapes ? ",shapes.png,shapes.svg" : "")
-    << "}\n";
+    << out << "/{branches.csv,special_points.csv" << (drawn ? ",diagram.png,diagram.svg" : ",diagram.gp")
+    << (shapes ? (drawn ? ",shapes.png,shapes.svg" : ",shapes.csv,shapes.gp") : "") << "}\n";
   return s.str();
 }
 
@@ -180,10 +180,10 @@ int run_diagram(const DiagramOptions& o) {
       continuation::compute_diagram(settings, [&](const std::string& message) { progress.update(message); });
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   progress.update("writing figures");
-  output::render(o.out, diagram_figure(d, o.log_alpha, "diagram"));
+  const bool drawn = output::render(o.out, diagram_figure(d, o.log_alpha, "diagram"));
   if (!o.at.empty()) output::render(o.out, shapes_figure(d));
   progress.finish();
-  std::cout << summary(d, seconds, o.out, !o.at.empty());
+  std::cout << summary(d, seconds, o.out, !o.at.empty(), drawn);
   return 0;
 }
 

@@ -3,6 +3,7 @@
 
 #include "cli/Commands.hpp"
 #include "common/Errors.hpp"
+#include "output/Figure.hpp"
 
 int main(int argc, char** argv) {
   using namespace helicoseir;
@@ -10,6 +11,9 @@ int main(int argc, char** argv) {
                "(Yoo, Dmitrochenko, Pogorelov). Dimensionless alpha = omega^2 l / g or SI input."};
   app.set_version_flag("--version", std::string("helicoseir ") + HELICOSEIR_VERSION);
   app.require_subcommand(1);
+  app.fallthrough();  // global flags may follow the subcommand
+  bool no_figures = false;
+  app.add_flag("--no-figures", no_figures, "write figure data and gnuplot scripts but do not render PNG/SVG");
   cli::Action action;
   cli::register_critical(app, action);
   cli::register_solve(app, action);
@@ -30,6 +34,7 @@ int main(int argc, char** argv) {
     std::cerr << "helicoseir: " << e.what() << " (see --help)\n";
     return kExitInputError;
   }
+  output::set_rendering(!no_figures);
   try {
     return action ? action() : kExitInputError;
   } catch (const InputError& e) {

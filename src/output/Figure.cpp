@@ -18,6 +18,8 @@ std::string figure_preamble() {
 
 namespace {
 
+bool g_rendering = true;
+
 bool gnuplot_available() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
 
 // One terminal's rendering, running in its own gnuplot process into a temporary file.
@@ -48,12 +50,14 @@ class Rendering {
 
 }  // namespace
 
+void set_rendering(bool enabled) { g_rendering = enabled; }
+
 bool render(const fs::path& dir, const Figure& f) {
   for (const DataFile& d : f.data) write_file_atomically(dir / d.name, d.content);
   write_file_atomically(dir / (f.name + ".gp"),
                         "# " + f.name + ": choose a terminal and output, then `load '" + f.name + ".gp'`\n" +
                             figure_preamble() + f.script);
-  if (!gnuplot_available()) return false;
+  if (!g_rendering || !gnuplot_available()) return false;
   // PNG and SVG render concurrently, one gnuplot each.
   Rendering png(dir, f, "pngcairo enhanced font 'Sans,12'", ".png");
   Rendering svg(dir, f, "svg enhanced font 'Sans,12' background rgb 'white'", ".svg");

@@ -24,6 +24,10 @@ struct Figure {
 // Common style: CSV input with a header line, sans font, grid.
 std::string figure_preamble();
 
+// With rendering off (`--no-figures`), render() writes only the data files and the scripts: batch runs
+// and benchmarks skip gnuplot, and the figures can still be drawn later from what was written.
+void set_rendering(bool enabled);
+
 // Writes the data files and NAME.gp into `dir`, then NAME.png and NAME.svg when gnuplot is available.
 // Returns false (and writes only data and script) when gnuplot is missing or fails.
 bool render(const std::filesystem::path& dir, const Figure& figure);
