@@ -3,7 +3,10 @@ add_test(NAME cli.exit_codes_and_outputs
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:helicoseir>)
 set_tests_properties(cli.exit_codes_and_outputs PROPERTIES TIMEOUT 300)
 
-# cmake --install and find_package(helicoseir) from another project, as a user would.
-add_test(NAME cli.install_and_find_package
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}/analysis/example-consumer)
-set_tests_properties(cli.install_and_find_package PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+# cmake --install and find_package(helicoseir) from another project, as a user would. Not in the
+# sanitizer build: its library needs the sanitizer runtime, which a plain consumer does not link.
+if(NOT HELICOSEIR_SANITIZE)
+  add_test(NAME cli.install_and_find_package
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}/analysis/example-consumer)
+  set_tests_properties(cli.install_and_find_package PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+endif()

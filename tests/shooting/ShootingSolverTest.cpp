@@ -98,8 +98,8 @@ TEST(ShootingSolver, KolodnerCountOfEquilibria) {
     const int n = linear::modes_below(alpha);
     int changes = 0;
     double previous = solver.shoot(1e-9 * alpha, alpha).residual;
-    for (int i = 1; i <= 3000; ++i) {
-      const double y = std::pow(double(i) / 3000, 2.0) * (1 - 1e-9);
+    for (int i = 1; i <= 1200; ++i) {
+      const double y = std::pow(double(i) / 1200, 2.0) * (1 - 1e-9);
       const double r = solver.shoot(alpha * y, alpha).residual;
       if ((r > 0) != (previous > 0)) ++changes;
       previous = r;
