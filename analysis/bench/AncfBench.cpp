@@ -1,7 +1,10 @@
 // The ANCF cable at the paper's third form (64 elements): assembly in units of one residual evaluation,
 // the static solve in units of one tangent assembly, the eigen-solve in units of one LDL^T inertia count.
+// The stability sweep of issue 4 (the vertical state and modes 1-5, 50 points each, 64 elements) in units
+// of one tangent assembly, with its time per point split into shooting, statics and eigen-solve.
 #include "PaperCase.hpp"
 #include "ancf/EquilibriumStability.hpp"
+#include "ancf/StabilitySweep.hpp"
 
 namespace helicoseir::bench {
 namespace {
@@ -70,6 +73,36 @@ void BM_StabilityPoint(benchmark::State& state) {
   });
 }
 BENCHMARK(BM_StabilityPoint)->Unit(benchmark::kMillisecond);
+
+// What `helicoseir stability --modes 1-5 --alpha-max A --points 50` computes (the vertical state included;
+// mode 5 exists only above alpha_5 = 55.4). The split counters are the sweep's own wall-clock timings per
+// point, in ms; "assemblies" is the whole sweep's CPU time in units of one tangent assembly.
+void BM_StabilitySweep(benchmark::State& state) {
+  ancf::SweepOptions sweep;
+  sweep.modes = {0, 1, 2, 3, 4, 5};
+  sweep.alpha_max = static_cast<double>(state.range(0));
+  sweep.points = 50;
+  double shooting = 0.0, statics = 0.0, eigen = 0.0;
+  long points = 0;
+  run_against_baseline(state, "assemblies", assembly_seconds(), [&] {
+    const std::vector<ancf::BranchStability> branches = ancf::sweep_stability(sweep);
+    for (const auto& b : branches) {
+      shooting += b.shooting_seconds;
+      for (const auto& p : b.points) {
+        statics += p.statics_seconds;
+        eigen += p.eigen_seconds;
+      }
+      points += static_cast<long>(b.points.size());
+    }
+    return branches.size();
+  });
+  const double per_point_ms = 1e3 / static_cast<double>(points);
+  state.counters["points"] = static_cast<double>(points) / static_cast<double>(state.iterations());
+  state.counters["shooting_ms"] = shooting * per_point_ms;
+  state.counters["statics_ms"] = statics * per_point_ms;
+  state.counters["eigen_ms"] = eigen * per_point_ms;
+}
+BENCHMARK(BM_StabilitySweep)->Arg(50)->Arg(100)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace helicoseir::bench

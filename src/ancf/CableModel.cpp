@@ -112,22 +112,13 @@ void CableModel<Dim>::build_mass() {
 // with explicit entries for every element coupling, so that the axial part can be added in place.
 template <int Dim>
 void CableModel<Dim>::build_stiffness_pattern() {
-  const Eigen::Matrix4d m = hermite_mass(parameters_.density, element_length_);
-  const Eigen::Matrix4d kb = parameters_.bending_stiffness * hermite_bending(element_length_);
-  const double omega2 = parameters_.omega * parameters_.omega;
   std::vector<Eigen::Triplet<double>> triplets;
   for (int j = 0; j < elements_; ++j) {
     for (int a = 0; a < kElementCoordinates; ++a) {
       for (int b = 0; b < kElementCoordinates; ++b) {
         const int row = free_index(j, a);
         const int col = free_index(j, b);
-        if (row < 0 || col < 0) continue;
-        const int ca = a % Dim;
-        double value = 0.0;
-        if (ca == b % Dim) {
-          value = kb(a / Dim, b / Dim) - (ca > 0 ? omega2 * m(a / Dim, b / Dim) : 0.0);
-        }
-        triplets.emplace_back(row, col, value);
+        if (row >= 0 && col >= 0) triplets.emplace_back(row, col, 0.0);
       }
     }
   }
@@ -149,6 +140,36 @@ void CableModel<Dim>::build_stiffness_pattern() {
       }
     }
   }
+  fill_constant_stiffness();
+}
+
+template <int Dim>
+void CableModel<Dim>::fill_constant_stiffness() {
+  const Eigen::Matrix4d m = hermite_mass(parameters_.density, element_length_);
+  const Eigen::Matrix4d kb = parameters_.bending_stiffness * hermite_bending(element_length_);
+  const double omega2 = parameters_.omega * parameters_.omega;
+  double* values = stiffness_pattern_.valuePtr();
+  std::fill(values, values + stiffness_pattern_.nonZeros(), 0.0);
+  for (int j = 0; j < elements_; ++j) {
+    const int* slots = &value_slots_[static_cast<std::size_t>(j) * kElementCoordinates * kElementCoordinates];
+    for (int a = 0; a < kElementCoordinates; ++a) {
+      for (int b = 0; b < kElementCoordinates; ++b) {
+        const int slot = slots[a * kElementCoordinates + b];
+        const int ca = a % Dim;
+        if (slot < 0 || ca != b % Dim) continue;
+        values[slot] += kb(a / Dim, b / Dim) - (ca > 0 ? omega2 * m(a / Dim, b / Dim) : 0.0);
+      }
+    }
+  }
+}
+
+template <int Dim>
+CableModel<Dim> CableModel<Dim>::with_omega(double omega) const {
+  CableModel<Dim> turned = *this;
+  turned.parameters_.omega = omega;
+  turned.parameters_.validate();
+  turned.fill_constant_stiffness();
+  return turned;
 }
 
 template <int Dim>

@@ -12,6 +12,7 @@
 // same element with the centrifugal load acting on the two components normal to the axis (a gyroscopic
 // term belongs to the dynamics, not here).
 #include <Eigen/Core>
+#include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 #include <vector>
 
@@ -33,6 +34,11 @@ struct CableParameters {              // consistent units (SI, or dimensionless 
   void validate() const;
 };
 
+// The free coordinates are numbered node by node and an element couples only neighbouring nodes, so the
+// mass and every tangent stiffness are banded: LDL^T in the natural order fills nothing outside the band,
+// and a fill-reducing ordering (Eigen's default AMD) would only cost time.
+using BandedLdlt = Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>>;
+
 template <int Dim>
 class CableModel {
  public:
@@ -46,6 +52,10 @@ class CableModel {
 
   // Throws InputError for bad parameters or an element count outside 1..100000.
   CableModel(const CableParameters& p, int elements, Discretization d = {});
+  // The same cable turning at another rate. Only the centrifugal part of the constant stiffness changes,
+  // so this skips building the mass and the sparsity pattern, which is most of the constructor's work in a
+  // sweep over alpha. Throws InputError for an omega out of range.
+  CableModel with_omega(double omega) const;
 
   int elements() const { return elements_; }
   // Free coordinates: all nodal coordinates except the top position (the top slope is free).
@@ -90,6 +100,8 @@ class CableModel {
   ElementVector gather(const Vector& q, int element) const;
   void build_mass();
   void build_stiffness_pattern();
+  // EI K_b - omega^2 M P_radial into the pattern's values.
+  void fill_constant_stiffness();
 
   CableParameters parameters_;
   Discretization discretization_;

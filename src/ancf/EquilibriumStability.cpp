@@ -127,31 +127,42 @@ void AnalysisOptions::validate() const {
   discretization.validate();
 }
 
-CableModel<2> make_model(double alpha, const AnalysisOptions& options) {
-  options.validate();
+namespace {
+// In the dimensionless units (l = g = 1), alpha = omega^2.
+double omega_at(double alpha) {
   if (!(alpha >= 0.0) || !std::isfinite(alpha)) {
     throw InputError("alpha = " + std::to_string(alpha) + " is out of range: it must be a finite number >= 0");
   }
+  return std::sqrt(alpha);
+}
+}  // namespace
+
+CableModel<2> make_model(double alpha, const AnalysisOptions& options) {
+  options.validate();
   CableParameters p;
   p.axial_stiffness = options.axial_stiffness;
   p.bending_stiffness = options.bending_stiffness;
-  p.omega = std::sqrt(alpha);
+  p.omega = omega_at(alpha);
   return CableModel<2>(p, options.elements, options.discretization);
 }
+
+CableModel<2> model_at(const CableModel<2>& model, double alpha) { return model.with_omega(omega_at(alpha)); }
 
 EquilibriumStability analyze_equilibrium(const shooting::Equilibrium& e, const AnalysisOptions& options) {
   const CableModel<2> model = make_model(e.alpha, options);
   return analyze(model, model.from_equilibrium(e), e.shape, e.mode, e.y_free, options);
 }
 
-EquilibriumStability analyze_equilibrium(const shooting::Equilibrium& e, const AnalysisOptions& options,
-                                         const Eigen::VectorXd& start) {
-  const CableModel<2> model = make_model(e.alpha, options);
+EquilibriumStability analyze_equilibrium(const CableModel<2>& model, const shooting::Equilibrium& e,
+                                         const AnalysisOptions& options, const Eigen::VectorXd& start) {
   return analyze(model, start, e.shape, e.mode, e.y_free, options);
 }
 
 EquilibriumStability analyze_vertical(double alpha, const AnalysisOptions& options) {
-  const CableModel<2> model = make_model(alpha, options);
+  return analyze_vertical(make_model(alpha, options), options);
+}
+
+EquilibriumStability analyze_vertical(const CableModel<2>& model, const AnalysisOptions& options) {
   const std::vector<shooting::ShapeSample> shape = {{0.0, 0.0, 0.0, 0.0, 1.0}, {1.0, 1.0, 0.0, 0.0, 0.0}};
   return analyze(model, model.vertical_state(), shape, 0, 0.0, options);
 }

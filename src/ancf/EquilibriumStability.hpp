@@ -49,15 +49,19 @@ struct EquilibriumStability {
 
 // The cable model of the options at alpha.
 CableModel<2> make_model(double alpha, const AnalysisOptions& options);
+// A model from make_model moved to another alpha without rebuilding its matrices (for sweeps).
+CableModel<2> model_at(const CableModel<2>& model, double alpha);
 
 // Stability of a non-trivial equilibrium found by shooting (its mode is e.mode).
 EquilibriumStability analyze_equilibrium(const shooting::Equilibrium& e, const AnalysisOptions& options);
-// The same from a given start (e.g. the previous discrete equilibrium of a sweep moved by the continuum's
-// change): it must have the model's dof.
-EquilibriumStability analyze_equilibrium(const shooting::Equilibrium& e, const AnalysisOptions& options,
-                                         const Eigen::VectorXd& start);
+// The same on a given model (make_model(e.alpha, options), built once by a caller that also seeds from it)
+// from a given start (e.g. a sweep's predicted equilibrium): it must have the model's dof.
+EquilibriumStability analyze_equilibrium(const CableModel<2>& model, const shooting::Equilibrium& e,
+                                         const AnalysisOptions& options, const Eigen::VectorXd& start);
 // Stability of the vertical state at alpha.
 EquilibriumStability analyze_vertical(double alpha, const AnalysisOptions& options);
+// The same on a given model (make_model(alpha, options) or model_at of one).
+EquilibriumStability analyze_vertical(const CableModel<2>& model, const AnalysisOptions& options);
 
 // The continuum eigenvalues of the vertical state, lambda_k = j0k^2/4 - alpha (k = 1..count), in g/l.
 std::vector<double> vertical_eigenvalues(double alpha, int count);

@@ -1,12 +1,11 @@
 #include "ancf/ModalStability.hpp"
 
-#include <Eigen/SparseCholesky>
-#include <Spectra/MatOp/SparseSymMatProd.h>
 #include <Spectra/SymGEigsShiftSolver.h>
 #include <algorithm>
 #include <numeric>
 #include <sstream>
 
+#include "ancf/CableModel.hpp"
 #include "common/Errors.hpp"
 
 namespace helicoseir::ancf {
@@ -39,13 +38,30 @@ class ShiftInvertLdlt {
   const Eigen::SparseMatrix<double>& k_;
   const Eigen::SparseMatrix<double>& m_;
   Eigen::SparseMatrix<double> shifted_;
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt_;
+  BandedLdlt ldlt_;
+};
+
+// y = M x. The mass is stored in full, so the plain sparse product serves; Spectra's SparseSymMatProd reads
+// one triangle through a self-adjoint view, which is slower, and the Lanczos iteration calls this several
+// times per step (the M-inner products and the shift-invert operator).
+class MassProduct {
+ public:
+  using Scalar = double;
+  explicit MassProduct(const Eigen::SparseMatrix<double>& m) : m_(m) {}
+  Eigen::Index rows() const { return m_.rows(); }
+  Eigen::Index cols() const { return m_.cols(); }
+  void perform_op(const double* x_in, double* y_out) const {
+    Eigen::Map<Eigen::VectorXd>(y_out, rows()).noalias() = m_ * Eigen::Map<const Eigen::VectorXd>(x_in, cols());
+  }
+
+ private:
+  const Eigen::SparseMatrix<double>& m_;
 };
 
 }  // namespace
 
 int negative_inertia(const Eigen::SparseMatrix<double>& symmetric) {
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(symmetric);
+  const BandedLdlt ldlt(symmetric);
   if (ldlt.info() != Eigen::Success) {
     throw ConvergenceError("the LDL^T factorization of the tangent stiffness failed (a zero pivot: the "
                            "equilibrium sits on a bifurcation point); move alpha slightly");
@@ -64,8 +80,8 @@ ModalResult modal_analysis(const Eigen::SparseMatrix<double>& stiffness, const E
   // Strictly below the spectrum, by a margin that keeps K - sigma M well conditioned.
   const double sigma = lower_bound - 0.1 * std::max(1.0, std::abs(lower_bound));
   ShiftInvertLdlt op(stiffness, mass);
-  Spectra::SparseSymMatProd<double> bop(mass);
-  Spectra::SymGEigsShiftSolver<ShiftInvertLdlt, Spectra::SparseSymMatProd<double>, Spectra::GEigsMode::ShiftInvert>
+  MassProduct bop(mass);
+  Spectra::SymGEigsShiftSolver<ShiftInvertLdlt, MassProduct, Spectra::GEigsMode::ShiftInvert>
       eigs(op, bop, nev, ncv, sigma);
   eigs.init();
   eigs.compute(Spectra::SortRule::LargestMagn, options.max_restarts, options.tolerance);

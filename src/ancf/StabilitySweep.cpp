@@ -3,6 +3,8 @@
 #include <chrono>
 #include <cmath>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "common/Errors.hpp"
 #include "linear/BesselLinearization.hpp"
@@ -31,39 +33,84 @@ shooting::Equilibrium shoot(const shooting::ShootingSolver& solver, double alpha
   return solver.solve(alpha, mode);
 }
 
+// The discrete equilibrium differs from its continuum seed by a correction (the mesh's interpolation error
+// and the extensibility), which varies smoothly along the branch. Newton at EA/(mu g l) = 1e6 converges
+// only from a start whose strains are nearly right, so each point starts from its own seed, whose strains
+// are right by construction, plus the correction extrapolated from the previous points. The extrapolation
+// variable is the continuum free-end radius rather than alpha: near the branch point the shape grows like
+// sqrt(alpha - alpha_n), the correction is smooth in the amplitude but not in alpha.
+class CorrectionPredictor {
+ public:
+  bool empty() const { return history_.empty(); }
+  // The Lagrange extrapolation through the last kOrder + 1 points.
+  Eigen::VectorXd predict(double y_free) const {
+    Eigen::VectorXd c = Eigen::VectorXd::Zero(history_.back().correction.size());
+    for (std::size_t a = 0; a < history_.size(); ++a) {
+      double weight = 1.0;
+      for (std::size_t b = 0; b < history_.size(); ++b) {
+        if (b != a) weight *= (y_free - history_[b].y_free) / (history_[a].y_free - history_[b].y_free);
+      }
+      c += weight * history_[a].correction;
+    }
+    return c;
+  }
+  // A point whose radius repeats an earlier one would make the extrapolation singular: it replaces it.
+  void add(double y_free, Eigen::VectorXd correction) {
+    std::erase_if(history_, [&](const Sample& s) { return std::abs(s.y_free - y_free) <= 1e-12 * std::abs(y_free); });
+    if (history_.size() > kOrder) history_.erase(history_.begin());
+    history_.push_back({y_free, std::move(correction)});
+  }
+
+ private:
+  // Modes 1-5, 50 points each, total Newton iterations (linear / quadratic / cubic): to alpha = 50
+  // 735 / 1228 / 1064, to alpha = 100 1986 / 1093 / 974. Cubic is never far from the best.
+  static constexpr std::size_t kOrder = 3;
+  struct Sample {
+    double y_free;
+    Eigen::VectorXd correction;
+  };
+  std::vector<Sample> history_;
+};
+
+// The point from the predicted start, or from the bare seed when Newton fails from there.
+EquilibriumStability analyze_predicted(const CableModel<2>& model, const shooting::Equilibrium& e,
+                                       const AnalysisOptions& options, const Eigen::VectorXd& seed,
+                                       const CorrectionPredictor& predictor) {
+  if (!predictor.empty()) {
+    try {
+      return analyze_equilibrium(model, e, options, seed + predictor.predict(e.y_free));
+    } catch (const ConvergenceError&) {
+      // the seed alone, with the full EA continuation behind it
+    }
+  }
+  return analyze_equilibrium(model, e, options, seed);
+}
+
 void sweep_branch(BranchStability& branch, const SweepOptions& options,
                   const std::function<void(const std::string&)>& progress) {
   const shooting::ShootingSolver solver;
+  const CableModel<2> reference = make_model(branch.alpha_start, options.analysis);
   shooting::Equilibrium previous;
-  Eigen::VectorXd previous_start;
+  CorrectionPredictor predictor;
   for (int i = 1; i <= options.points; ++i) {
     const double alpha = alpha_at(branch, options.alpha_max, i, options.points);
+    const CableModel<2> model = model_at(reference, alpha);
     if (progress) {
       std::ostringstream msg;
       msg << "stability: mode " << branch.mode << ", alpha " << alpha << " (" << i << "/" << options.points << ")";
       progress(msg.str());
     }
     if (branch.mode == 0) {
-      branch.points.push_back(analyze_vertical(alpha, options.analysis));
+      branch.points.push_back(analyze_vertical(model, options.analysis));
       continue;
     }
     const auto t0 = std::chrono::steady_clock::now();
     const shooting::Equilibrium e = shoot(solver, alpha, branch.mode, i > 1 ? &previous : nullptr);
     branch.shooting_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const CableModel<2> model = make_model(alpha, options.analysis);
-    const Eigen::VectorXd start = model.from_equilibrium(e);
-    if (i == 1) {
-      branch.points.push_back(analyze_equilibrium(e, options.analysis, start));
-    } else {
-      const Eigen::VectorXd moved = branch.points.back().q + (start - previous_start);
-      try {
-        branch.points.push_back(analyze_equilibrium(e, options.analysis, moved));
-      } catch (const ConvergenceError&) {
-        branch.points.push_back(analyze_equilibrium(e, options.analysis, start));
-      }
-    }
+    const Eigen::VectorXd seed = model.from_equilibrium(e);
+    branch.points.push_back(analyze_predicted(model, e, options.analysis, seed, predictor));
+    predictor.add(e.y_free, branch.points.back().q - seed);
     previous = e;
-    previous_start = start;
   }
 }
 

@@ -1,8 +1,8 @@
 #pragma once
 // Stability along the branches: for each mode n, points alpha_n < alpha <= alpha_max equally spaced, each
 // solved by shooting and then by the ANCF statics and eigen-solver; mode 0 is the vertical state on
-// 0 < alpha <= alpha_max. Along a branch each discrete equilibrium starts from the previous one moved by
-// the continuum's change, which cancels the interpolation error of the mesh and keeps Newton short.
+// 0 < alpha <= alpha_max. Along a branch each discrete equilibrium starts from its continuum seed plus the
+// seed-to-equilibrium correction extrapolated from the previous points, which keeps Newton short.
 #include <functional>
 #include <string>
 #include <vector>

@@ -1,6 +1,5 @@
 #include "ancf/StaticSolver.hpp"
 
-#include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -36,7 +35,7 @@ NewtonOutcome newton(const CableModel<Dim>& model, Eigen::VectorXd& q, const Sta
                        model.parameters().axial_stiffness * model.elements() / scale;
   const double tolerance = std::max(options.tolerance, floor);
   Eigen::SparseMatrix<double> k;
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
+  BandedLdlt ldlt;
   Eigen::VectorXd r = model.static_residual(q);
   NewtonOutcome out;
   out.residual = r.lpNorm<Eigen::Infinity>() / scale;

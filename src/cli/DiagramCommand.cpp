@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "cli/Commands.hpp"
+#include "cli/Validators.hpp"
 #include "common/AtomicFile.hpp"
 #include "common/Errors.hpp"
 #include "common/Format.hpp"
@@ -61,6 +62,18 @@ std::string summary(const BifurcationDiagram& d, double seconds, const std::stri
     << out << "/{branches.csv,special_points.csv" << (drawn ? ",diagram.png,diagram.svg" : ",diagram.gp")
     << (shapes ? (drawn ? ",shapes.png,shapes.svg" : ",shapes.csv,shapes.gp") : "") << "}\n";
   return s.str();
+}
+
+// validate() speaks of alpha; with rad/s input, also say how the alpha values were obtained.
+void validate_settings(const continuation::DiagramSettings& settings, const DiagramOptions& o) {
+  try {
+    continuation::validate(settings);
+  } catch (const InputError& e) {
+    if (!o.omega_max && o.at_omega.empty()) throw;
+    throw InputError(std::string(e.what()) + " (alpha = omega^2 l / g from the rad/s input, l = " +
+                     format_number(o.input.scales.length) + " m, g = " + format_number(o.input.scales.gravity) +
+                     " m/s^2)");
+  }
 }
 
 }  // namespace
@@ -170,9 +183,10 @@ int run_diagram(const DiagramOptions& o) {
   continuation::DiagramSettings settings;
   settings.first_mode = first;
   settings.last_mode = last;
-  settings.alpha_max = o.alpha_max;
+  settings.alpha_max = o.omega_max ? o.input.alpha_from_si("--omega-max", *o.omega_max) : o.alpha_max;
   settings.labels = o.at;
-  continuation::validate(settings);
+  for (const double omega : o.at_omega) settings.labels.push_back(o.input.alpha_from_si("--at-omega", omega));
+  validate_settings(settings, o);
   ensure_writable_directory(o.out);
   const Progress progress(o.quiet);
   const auto start = std::chrono::steady_clock::now();
@@ -193,11 +207,24 @@ void register_diagram(CLI::App& app, Action& action) {
                                  "Bifurcation diagram: vertical state, branch points, branches of the given modes "
                                  "traced by pseudo-arclength continuation, labelled points; CSV tables and figures");
   cmd->add_option("--modes", options->modes, "modes to trace, N or N-M (default 1-5)");
-  cmd->add_option("--alpha-max", options->alpha_max,
-                  "end of every branch, dimensionless alpha = omega^2 l / g; above alpha_M of the last mode, "
-                  "at most 1e4 (default 200)");
-  cmd->add_option("--at", options->at, "labelled points (UZ): comma-separated alpha values, each in (alpha_N, alpha-max]")
-      ->delimiter(',');
+  auto* alpha_max = cmd->add_option("--alpha-max", options->alpha_max,
+                                    "end of every branch, dimensionless alpha = omega^2 l / g; above alpha_M of "
+                                    "the last mode, at most 1e4 (default 200)")
+                        ->check(number_in(0.0, kMaxAlpha, "alpha_M of the last mode < alpha-max <= 1e4"));
+  auto* omega_max = cmd->add_option("--omega-max", options->omega_max,
+                                    "end of every branch as omega in rad/s (> 0), with --length, --gravity")
+                        ->check(kPositive);
+  auto* at = cmd->add_option("--at", options->at,
+                             "labelled points (UZ): comma-separated alpha values, each in (alpha_N, alpha-max]")
+                 ->delimiter(',')
+                 ->check(kPositive);
+  auto* at_omega = cmd->add_option("--at-omega", options->at_omega,
+                                   "labelled points (UZ) as comma-separated omega values in rad/s (> 0)")
+                       ->delimiter(',')
+                       ->check(kPositive);
+  alpha_max->excludes(omega_max);
+  at->excludes(at_omega);
+  options->input.add_scale_options(cmd);
   cmd->add_flag("--log-alpha", options->log_alpha, "logarithmic alpha axis in diagram.png/.svg");
   cmd->add_option("--out", options->out, "output folder, created if needed (default .)");
   cmd->add_flag("--quiet", options->quiet, "no progress on stderr");

@@ -2,10 +2,12 @@
 // `helicoseir diagram`: the bifurcation diagram (vertical state, branch points, the branches of the
 // requested modes, labelled points) as CSV tables and figures. The pieces are exposed for `compare` and
 // `reproduce`.
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "cli/PhysicalInput.hpp"
 #include "continuation/BifurcationDiagram.hpp"
 #include "output/Figure.hpp"
 
@@ -15,6 +17,10 @@ struct DiagramOptions {
   std::string modes = "1-5";   // "N" or "N-M"
   double alpha_max = 200.0;
   std::vector<double> at;      // labelled alpha values
+  // SI forms of alpha_max and at in rad/s, converted with the scales of `input` (--length, --gravity).
+  std::optional<double> omega_max;
+  std::vector<double> at_omega;
+  PhysicalInput input;
   bool log_alpha = false;
   std::string out = ".";
   bool quiet = false;

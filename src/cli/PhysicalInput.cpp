@@ -2,6 +2,7 @@
 
 #include "cli/Validators.hpp"
 #include "common/Errors.hpp"
+#include "common/Format.hpp"
 
 namespace helicoseir::cli {
 
@@ -12,8 +13,8 @@ void PhysicalInput::add_scale_options(CLI::App* command) {
 }
 
 void PhysicalInput::add_options(CLI::App* command) {
-  auto* a = command->add_option("--alpha", alpha, "dimensionless frequency alpha = omega^2 l / g (> 0)")
-                ->check(kPositive);
+  auto* a = command->add_option("--alpha", alpha, "dimensionless frequency alpha = omega^2 l / g, 0 < alpha <= 1e4")
+                ->check(number_in(0.0, kMaxAlpha, "0 < alpha <= 1e4"));
   auto* w = command->add_option("--omega", omega, "angular velocity omega in rad/s (> 0), with --length, --gravity")
                 ->check(kPositive);
   a->excludes(w);
@@ -23,7 +24,18 @@ void PhysicalInput::add_options(CLI::App* command) {
 
 double PhysicalInput::resolved_alpha() const {
   if (!alpha && !omega) throw InputError("give the rotation rate: --alpha A (dimensionless) or --omega W (rad/s)");
-  return alpha ? *alpha : scales.alpha_from_omega(*omega);
+  return alpha ? *alpha : alpha_from_si("--omega", *omega);
+}
+
+double PhysicalInput::alpha_from_si(const std::string& option, double omega) const {
+  const double a = scales.alpha_from_omega(omega);
+  if (!(a <= kMaxAlpha)) {
+    throw InputError(option + " " + format_number(omega) + " rad/s is out of range: with l = " +
+                     format_number(scales.length) + " m and g = " + format_number(scales.gravity) +
+                     " m/s^2 it gives alpha = " + format_number(a, 6) + "; valid: 0 < omega <= " +
+                     format_number(scales.omega_from_alpha(kMaxAlpha), 6) + " rad/s (alpha <= 1e4)");
+  }
+  return a;
 }
 
 }  // namespace helicoseir::cli

@@ -3,10 +3,15 @@
 // accepts both, and reports SI values beside the dimensionless ones when SI input was given.
 #include <CLI/CLI.hpp>
 #include <optional>
+#include <string>
 
 #include "common/Scales.hpp"
 
 namespace helicoseir::cli {
+
+// The largest alpha any command accepts: the domain the solvers are tested on (issue 7); above ~1e5 the
+// shooting bracket is exhausted.
+inline constexpr double kMaxAlpha = 1e4;
 
 struct PhysicalInput {
   std::optional<double> alpha;
@@ -17,8 +22,11 @@ struct PhysicalInput {
   void add_options(CLI::App* command);
   void add_scale_options(CLI::App* command);
   bool si_given() const { return omega.has_value(); }
-  // alpha = omega^2 l / g; InputError when neither was given.
+  // alpha = omega^2 l / g; InputError when neither was given or alpha > kMaxAlpha.
   double resolved_alpha() const;
+  // alpha = omega^2 l / g for the SI rate `omega` given as `option`; InputError naming the option, the
+  // value and the valid omega range when alpha > kMaxAlpha.
+  double alpha_from_si(const std::string& option, double omega) const;
 };
 
 }  // namespace helicoseir::cli

@@ -27,6 +27,13 @@ struct PaperCase {
 // The paper's simulations (section 4): omega = 12 rad/s and 20 rad/s with l = 1 m, g = 9.81 m/s^2.
 constexpr PaperCase kPaperCases[] = {{14.7, 2}, {40.8, 3}};
 
+// Every option of `one` excludes every option of `other` (CLI11 reports "--a excludes --b").
+void exclude_each_other(const std::vector<CLI::Option*>& one, const std::vector<CLI::Option*>& other) {
+  for (CLI::Option* a : one) {
+    for (CLI::Option* b : other) a->excludes(b);
+  }
+}
+
 ancf::EquilibriumStability analyze_point(double alpha, int mode, const ancf::AnalysisOptions& analysis) {
   if (mode == 0) return ancf::analyze_vertical(alpha, analysis);
   return ancf::analyze_equilibrium(shooting::ShootingSolver().solve(alpha, mode), analysis);
@@ -347,7 +354,7 @@ int run_sweep(const StabilityOptions& o) {
   ancf::SweepOptions sweep;
   sweep.modes.push_back(0);
   for (int m = first; m <= last; ++m) sweep.modes.push_back(m);
-  sweep.alpha_max = o.alpha_max;
+  sweep.alpha_max = o.omega_max ? o.input.alpha_from_si("--omega-max", *o.omega_max) : o.alpha_max;
   sweep.points = o.points;
   sweep.analysis = analysis_options(o);
   sweep.validate();
@@ -400,24 +407,34 @@ void register_stability(CLI::App& app, Action& action) {
       "Modal stability of planar equilibria from the ANCF cable: statics by Newton, lowest eigenvalues of "
       "K v = lambda M v (one point with --mode, or a sweep over --modes to --alpha-max)");
   o->input.add_options(cmd);
-  cmd->add_option("--mode", o->mode, "one equilibrium: mode n >= 1, or 0 for the vertical state")
-      ->check(CLI::Range(0, 50));
-  cmd->add_option("--modes", o->modes, "sweep: modes 'N' or 'N-M' (the vertical state is always included)");
-  cmd->add_option("--alpha-max", o->alpha_max, "sweep: largest alpha, 0 < alpha-max <= 1e4 (default 50)")
-      ->check(kPositive);
-  cmd->add_option("--points", o->points, "sweep: points per branch, 1 to 10000 (default 50)")
-      ->check(CLI::Range(1, 10000));
-  cmd->add_option("--elements", o->elements, "ANCF elements, 1 to 100000 (default 64)")->check(CLI::Range(1, 100000));
+  auto* mode = cmd->add_option("--mode", o->mode, "one equilibrium: mode n >= 1, or 0 for the vertical state")
+                   ->check(integer_in(0, 50));
+  auto* modes =
+      cmd->add_option("--modes", o->modes, "sweep: modes 'N' or 'N-M' (the vertical state is always included)");
+  auto* alpha_max =
+      cmd->add_option("--alpha-max", o->alpha_max, "sweep: largest alpha, 0 < alpha-max <= 1e4 (default 50)")
+          ->check(number_in(0.0, kMaxAlpha, "0 < alpha-max <= 1e4"));
+  auto* omega_max = cmd->add_option("--omega-max", o->omega_max,
+                                    "sweep: largest omega in rad/s (> 0), with --length, --gravity")
+                        ->check(kPositive);
+  alpha_max->excludes(omega_max);
+  auto* points = cmd->add_option("--points", o->points, "sweep: points per branch, 1 to 10000 (default 50)")
+                     ->check(integer_in(1, 10000));
+  cmd->add_option("--elements", o->elements, "ANCF elements, 1 to 100000 (default 64)")->check(integer_in(1, 100000));
   cmd->add_option("--ea", o->ea, "axial stiffness EA/(mu g l), default 1e6; EA in N with --density")->check(kPositive);
   cmd->add_option("--ei", o->ei, "bending stiffness EI/(mu g l^3), default 0; EI in N m^2 with --density")
-      ->check(CLI::NonNegativeNumber);
+      ->check(number_at_least(0.0, ">= 0"));
   cmd->add_option("--density", o->density, "linear density mu in kg/m: --ea and --ei become SI")->check(kPositive);
   cmd->add_option("--eigenvalues", o->eigenvalues, "lowest eigenvalues reported, 1 to 50 (default 6)")
-      ->check(CLI::Range(1, 50));
+      ->check(integer_in(1, 50));
   cmd->add_flag("--pointwise-strain", o->pointwise_strain,
                 "use the plain Green strain with exact integration (locks at high EA; for comparison)");
-  cmd->add_flag("--json", o->json, "one point: print one JSON object (eigenvalues in g/l, SI under \"si\")");
-  cmd->add_option("--out", o->out, "sweep: output folder (default .)");
+  auto* json =
+      cmd->add_flag("--json", o->json, "one point: print one JSON object (eigenvalues in g/l, SI under \"si\")");
+  auto* out = cmd->add_option("--out", o->out, "sweep: output folder, created if needed (default .)");
+  // An option of the other form would be silently ignored: refuse it instead.
+  exclude_each_other({mode, cmd->get_option("--alpha"), cmd->get_option("--omega"), json},
+                     {modes, alpha_max, omega_max, points, out});
   cmd->add_flag("--quiet", o->quiet, "no progress on stderr");
   cmd->callback([o, &action] { action = [o] { return run_stability(*o); }; });
 }

@@ -17,6 +17,7 @@ struct StabilityOptions {
   std::optional<int> mode;           // single point: 0 = the vertical state
   std::string modes;                 // sweep: "N" or "N-M" (the vertical state is always included)
   double alpha_max = 50.0;
+  std::optional<double> omega_max;   // sweep: alpha_max in rad/s, with the scales of `input`
   int points = 50;
   int elements = 64;
   double ea = 1e6;                   // EA / (mu g l), or EA in N with --density

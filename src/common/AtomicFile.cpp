@@ -89,17 +89,40 @@ void write_file_atomically(const fs::path& path, const std::string& content) {
   write_file_atomically(path, [&](std::ostream& out) { out << content; });
 }
 
+namespace {
+
+// Creates and removes a file in `dir`: permission bits do not tell (root, read-only mounts, /proc).
+bool can_create_files_in(const fs::path& dir) {
+  const fs::path probe = temporary_sibling(dir / "write-probe");
+  std::ofstream out(probe);
+  if (!out) return false;
+  out.close();
+  std::error_code ignored;
+  fs::remove(probe, ignored);
+  return true;
+}
+
+}  // namespace
+
 void ensure_writable_directory(const fs::path& dir) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec || !fs::is_directory(dir)) {
     throw InputError("--out '" + dir.string() + "' is not a folder that can be created: " + ec.message());
   }
-  const fs::path probe = temporary_sibling(dir / "write-probe");
-  std::ofstream out(probe);
-  if (!out) throw InputError("--out '" + dir.string() + "' is not writable");
-  out.close();
-  fs::remove(probe, ec);
+  if (!can_create_files_in(dir)) throw InputError("--out '" + dir.string() + "' is not writable");
+}
+
+void ensure_writable_file(const fs::path& path) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw InputError("cannot write '" + path.string() + "': it is a folder");
+  const fs::path dir = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+  if (!fs::is_directory(dir, ec)) {
+    throw InputError("cannot write '" + path.string() + "': the folder '" + dir.string() + "' does not exist");
+  }
+  if (!can_create_files_in(dir)) {
+    throw InputError("cannot write '" + path.string() + "': the folder '" + dir.string() + "' is not writable");
+  }
 }
 
 }  // namespace helicoseir

@@ -32,5 +32,7 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
 
 // Creates `dir` if needed and proves it writable before any work starts.
 void ensure_writable_directory(const std::filesystem::path& dir);
+// Proves before any work starts that `path` can be written: not a folder, in an existing writable folder.
+void ensure_writable_file(const std::filesystem::path& path);
 
 }  // namespace helicoseir

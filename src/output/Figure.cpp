@@ -1,7 +1,9 @@
 #include "output/Figure.hpp"
 
 #include <cstdlib>
+#include <fcntl.h>
 #include <memory>
+#include <unistd.h>
 #include <gnuplot-iostream.h>
 
 #include "common/AtomicFile.hpp"
@@ -22,14 +24,18 @@ bool g_rendering = true;
 
 bool gnuplot_available() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
 
-// One terminal's rendering, running in its own gnuplot process into a temporary file.
+// One terminal's rendering, running in its own gnuplot process into a temporary file. gnuplot writes
+// through a descriptor it inherits (/dev/fd/N), never by name: after Ctrl-C removed the temporary, a
+// gnuplot that is still starting up then cannot create it again and leave it behind.
 class Rendering {
  public:
   Rendering(const fs::path& dir, const Figure& f, const std::string& terminal, const std::string& ext)
-      : tmp_(dir / (f.name + ext)), gnuplot_(std::make_unique<Gnuplot>("gnuplot 1>&2")) {
+      : tmp_(dir / (f.name + ext)),
+        fd_(::open(tmp_.path().c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644)),
+        gnuplot_(std::make_unique<Gnuplot>("gnuplot 1>&2")) {
     *gnuplot_ << "cd '" << dir.string() << "'\n"
               << "set terminal " << terminal << " size " << f.width << "," << f.height << "\n"
-              << "set output '" << tmp_.path().filename().string() << "'\n"
+              << "set output '/dev/fd/" << fd_ << "'\n"
               << "load '" << f.name << ".gp'\n"
               << "set output\n";
     gnuplot_->flush();
@@ -37,14 +43,22 @@ class Rendering {
   // Waits for gnuplot and renames the file over the target if it was produced.
   bool finish() {
     gnuplot_.reset();
+    if (fd_ < 0) return false;
     std::error_code ec;
     if (!fs::exists(tmp_.path()) || fs::file_size(tmp_.path(), ec) == 0) return false;
     tmp_.commit();
     return true;
   }
+  ~Rendering() {
+    gnuplot_.reset();  // gnuplot may still be writing through fd_
+    if (fd_ >= 0) ::close(fd_);
+  }
+  Rendering(const Rendering&) = delete;
+  Rendering& operator=(const Rendering&) = delete;
 
  private:
   TemporaryFile tmp_;
+  int fd_;
   std::unique_ptr<Gnuplot> gnuplot_;
 };
 

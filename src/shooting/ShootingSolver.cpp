@@ -195,7 +195,10 @@ double ShootingSolver::bracketed_root(double alpha, double y_lo, double y_hi) co
     t = next;
     if (step <= 1e-12 * std::abs(t) || hi - lo <= 1e-15 * std::abs(t)) return t;
   }
-  return t;
+  std::ostringstream msg;
+  msg << "Newton in the bracket tau_free in [" << lo << ", " << hi << "] at alpha = " << alpha
+      << " did not converge in 200 iterations; try a tighter tolerance";
+  throw ConvergenceError(msg.str());
 }
 
 Equilibrium ShootingSolver::refine(double alpha, double tau0_guess, int samples) const {
@@ -246,6 +249,13 @@ Equilibrium ShootingSolver::solve(double alpha, int mode, int samples) const {
   if (e.mode != mode) {
     throw ConvergenceError("the mode-" + std::to_string(mode) + " bracket at alpha = " + std::to_string(alpha) +
                            " converged to a mode-" + std::to_string(e.mode) + " shape; try a tighter tolerance");
+  }
+  // The top condition must hold to far better than any reported digit; anything else is not a solution.
+  if (!(std::abs(e.residual) <= 1e-8 * std::abs(e.tau_free))) {
+    std::ostringstream msg;
+    msg << "the mode-" << mode << " solution at alpha = " << alpha << " leaves the top residual R = " << e.residual
+        << " at tau_free = " << e.tau_free << "; try a tighter tolerance";
+    throw ConvergenceError(msg.str());
   }
   return e;
 }

@@ -86,6 +86,22 @@ TEST(CableModel, TangentInPlaceReusesThePattern) {
   EXPECT_LT((Eigen::MatrixXd(k) - Eigen::MatrixXd(model.tangent_stiffness(q))).norm(), 1e-12);
 }
 
+// A sweep moves one model through alpha instead of rebuilding it: the result must be the rebuilt model, bit
+// for bit, or a sweep point and the same single point would differ.
+TEST(CableModel, WithOmegaIsTheModelBuiltAtThatRate) {
+  const CableModel<2> model(rotating_parameters(), 6);
+  CableParameters faster = rotating_parameters();
+  faster.omega = 5.5;
+  const CableModel<2> built(faster, 6);
+  const CableModel<2> moved = model.with_omega(faster.omega);
+  const Eigen::VectorXd q = curved_state(model);
+  EXPECT_EQ(moved.parameters().omega, faster.omega);
+  EXPECT_EQ(moved.static_residual(q), built.static_residual(q));
+  EXPECT_EQ(Eigen::MatrixXd(moved.tangent_stiffness(q)), Eigen::MatrixXd(built.tangent_stiffness(q)));
+  EXPECT_EQ(moved.potential_energy(q), built.potential_energy(q));
+  EXPECT_THROW(model.with_omega(-1.0), InputError);
+}
+
 TEST(CableModel, GravityAndCentrifugalPotentialsMatchExactIntegrals) {
   CableParameters p = rotating_parameters();
   p.bending_stiffness = 0.0;

@@ -7,6 +7,7 @@
 
 #include "ancf/EquilibriumStability.hpp"
 #include "ancf/ModalStability.hpp"
+#include "ancf/StabilitySweep.hpp"
 #include "common/Errors.hpp"
 #include "linear/BesselLinearization.hpp"
 
@@ -145,6 +146,33 @@ TEST(Locking, PointwiseGreenStrainLocksAndIsFlagged) {
   EXPECT_LT(good.max_tension_error, 0.02);
   EXPECT_FALSE(has_locking_warning(good));
   EXPECT_EQ(good.modal.unstable_count, 1);
+}
+
+// Issue 4's count on the default mesh, through the sweep's predicted Newton starts: mode n has n - 1
+// unstable directions at every point to alpha = 100, confirmed by the LDL^T inertia, with no warnings; and
+// the sweep is deterministic.
+TEST(Sweep, EveryPointOfModeNHasNMinusOneUnstableDirections) {
+  SweepOptions sweep;
+  sweep.modes = {1, 2, 3, 4, 5};
+  sweep.alpha_max = 100.0;
+  sweep.points = 25;
+  const std::vector<BranchStability> branches = sweep_stability(sweep);
+  ASSERT_EQ(branches.size(), 5u);
+  for (const BranchStability& b : branches) {
+    ASSERT_EQ(b.points.size(), 25u) << "mode " << b.mode;
+    for (const EquilibriumStability& p : b.points) {
+      EXPECT_EQ(p.modal.unstable_count, b.mode - 1) << "mode " << b.mode << ", alpha " << p.alpha;
+      EXPECT_TRUE(p.modal.counts_agree()) << "mode " << b.mode << ", alpha " << p.alpha;
+      EXPECT_TRUE(p.warnings.empty()) << "mode " << b.mode << ", alpha " << p.alpha << ": " << p.warnings.front();
+    }
+  }
+  const std::vector<BranchStability> again = sweep_stability(sweep);
+  for (std::size_t i = 0; i < branches.size(); ++i) {
+    for (std::size_t k = 0; k < branches[i].points.size(); ++k) {
+      EXPECT_EQ(branches[i].points[k].q, again[i].points[k].q);
+      EXPECT_EQ(branches[i].points[k].modal.eigenvalues, again[i].points[k].modal.eigenvalues);
+    }
+  }
 }
 
 TEST(Analysis, RejectsBadOptions) {

@@ -52,5 +52,15 @@ TEST(AtomicFile, UnwritableFolderIsAnInputError) {
   EXPECT_THROW(ensure_writable_directory("/proc/helicoseir-no"), InputError);
 }
 
+TEST(AtomicFile, WritableFileIsCheckedWithoutCreatingIt) {
+  const fs::path dir = fresh_dir("probe");
+  EXPECT_NO_THROW(ensure_writable_file(dir / "a.csv"));
+  EXPECT_TRUE(fs::is_empty(dir)) << "the probe left a file";
+  EXPECT_THROW(ensure_writable_file(dir), InputError);                  // a folder, not a file
+  EXPECT_THROW(ensure_writable_file(dir / "none" / "a.csv"), InputError);  // the folder does not exist
+  EXPECT_THROW(ensure_writable_file("/proc/a.csv"), InputError);         // the folder is not writable
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace helicoseir
