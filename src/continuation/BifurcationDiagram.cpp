@@ -31,8 +31,6 @@ Options vertical_options(const DiagramSettings& s) {
   o.ds_max = 0.5;
   o.lambda_max = VerticalStateProblem::parameter(s.alpha_max);
   o.detect_folds = false;  // the vertical state is a straight line in (tau0, q)
-  // Stop at the last requested mode's branch point: beyond it the vertical state needs no continuation.
-  o.max_special_points = s.last_mode;
   return o;
 }
 
@@ -70,7 +68,7 @@ class DiagramBuilder {
   BifurcationDiagram diagram_;
 };
 
-shooting::Equilibrium DiagramBuilder::vertical(double alpha) const { return solver_.describe(0.0, alpha, 2); }
+shooting::Equilibrium DiagramBuilder::vertical(double alpha) const { return solver_.summarize(0.0, alpha); }
 
 std::vector<double> DiagramBuilder::trace_vertical_state() {
   const VerticalStateProblem problem(solver_);
@@ -82,8 +80,6 @@ std::vector<double> DiagramBuilder::trace_vertical_state() {
   for (const Point& p : b.points) {
     branch.points.push_back({vertical(VerticalStateProblem::alpha(p.lambda)), p.step, p.newton_iterations});
   }
-  // tau0 = 0 solves the problem at every alpha: the branch extends to alpha_max as a straight line.
-  if (b.stop == StopReason::SpecialPoints) branch.points.push_back({vertical(settings_.alpha_max), 0.0, 0});
   diagram_.branches.push_back(std::move(branch));
   std::vector<double> critical;
   for (const SpecialPoint& sp : b.special_points) {
@@ -122,7 +118,7 @@ void DiagramBuilder::trace_mode(int mode, double alpha_n) {
   branch.points.front().equilibrium.mode = mode;
   const auto observe = [&](const Point& p) {
     const double alpha = ModeBranchProblem::alpha(p.lambda);
-    shooting::Equilibrium e = solver_.describe(ModeBranchProblem::tau_free(p.u(0), p.lambda), alpha, 2);
+    shooting::Equilibrium e = solver_.summarize(ModeBranchProblem::tau_free(p.u(0), p.lambda), alpha);
     if (e.mode != mode || !(p.u(0) > 0.0)) {
       throw ConvergenceError("the branch switched at the branch point alpha_" + std::to_string(mode) + " = " +
                              str(alpha_n) + " reached an equilibrium with free-end radius " + str(p.u(0)) +

@@ -2,7 +2,12 @@
 
 #include <algorithm>
 #include <array>
+// GCC 12 warns that the Fehlberg stepper's scratch arrays are copied uninitialized when the controlled
+// stepper is built; they are overwritten before any use, so the warning is silenced for the header only.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <boost/numeric/odeint.hpp>
+#pragma GCC diagnostic pop
 #include <cmath>
 #include <sstream>
 
@@ -98,6 +103,8 @@ Shot ShootingSolver::shoot_to_tolerance(double tau0, double alpha, double relati
   shot.d_alpha = x[4] + x[5];
   shot.interior_sign_changes = counter.changes;
   shot.zeros_to_top = counter.changes_to_top;
+  shot.tau_top = x[0];
+  shot.depth = x[6];
   shot.steps = counter.steps;
   return shot;
 }
@@ -106,33 +113,40 @@ Equilibrium ShootingSolver::describe(double tau0, double alpha, int samples) con
   samples = std::max(samples, 2);
   const double z0 = start_point(options_, alpha);
   const FreeEndSeries series(tau0, alpha, options_.series_order);
-  // Sample points in z ascending (s descending); those inside the series disc come from the series.
+  // The requested samples (z ascending, s descending) merged with a fixed grid of kDepthGrid steps: the
+  // Fehlberg 7(8) error estimate is blind to pure quadratures such as the depth, so its steps are bounded
+  // by the grid to resolve x. Points inside the series disc come from the series.
+  constexpr int kDepthGrid = 200;
   std::vector<double> z(samples);
   for (int j = 0; j < samples; ++j) z[j] = static_cast<double>(j) / (samples - 1);
+  std::vector<std::pair<double, int>> stops;  // (z, sample index or -1)
+  for (int j = 0; j < samples; ++j) stops.emplace_back(z[j], j);
+  for (int k = 1; k < kDepthGrid; ++k) stops.emplace_back(static_cast<double>(k) / kDepthGrid, -1);
+  std::sort(stops.begin(), stops.end(), [](const auto& a, const auto& b) {
+    return a.first < b.first || (a.first == b.first && a.second > b.second);
+  });
   std::vector<State> states(samples);
   std::vector<double> times{z0};
-  for (int j = 0; j < samples; ++j) {
-    if (z[j] <= z0) states[j] = series_state(series, z[j]);
-    else times.push_back(z[j]);
+  std::vector<int> sample_at{-1};
+  for (const auto& [zk, j] : stops) {
+    if (zk <= z0) {
+      if (j >= 0) states[j] = series_state(series, zk);
+    } else if (zk > times.back()) {
+      times.push_back(zk);
+      sample_at.push_back(j);
+    }
   }
   State x = series_state(series, z0);
-  std::size_t next = samples - (times.size() - 1);  // first sample beyond the series disc
-  odeint::integrate_times(make_stepper(options_.relative_tolerance, tau0), ConfigurationEquation{alpha}, x, times.begin(),
-                          times.end(), z0, [&](const State& s, double t) {
-                            if (t > z0) states[next++] = s;
+  std::size_t next = 0;
+  auto stepper = make_stepper(options_.relative_tolerance, tau0);
+  odeint::integrate_times(std::ref(stepper), ConfigurationEquation{alpha}, x, times.begin(), times.end(), z0,
+                          [&](const State& s, double) {
+                            if (sample_at[next] >= 0) states[sample_at[next]] = s;
+                            ++next;
                           });
   const State& top = states.back();
-  Equilibrium e;
-  e.alpha = alpha;
-  e.tau_free = tau0;
-  e.y_free = tau0 / alpha;
-  e.x_free = top[6];
-  e.t_top = top[0];
-  e.phi_top_deg = std::atan(top[0]) * 180.0 / M_PI;
-  e.top_tension = std::sqrt(1.0 + top[0] * top[0]);
-  e.residual = top[0] + top[1];
-  const Shot shot = shoot(tau0, alpha);
-  e.mode = tau0 == 0.0 ? 0 : shot.interior_sign_changes + 1;
+  Equilibrium e = summarize(tau0, alpha);
+  e.x_free = top[6];  // from the grid-bounded integration (see above)
   e.shape.resize(samples);
   for (int j = 0; j < samples; ++j) {
     const State& sj = states[samples - 1 - j];  // s ascending
@@ -140,6 +154,21 @@ Equilibrium ShootingSolver::describe(double tau0, double alpha, int samples) con
     e.shape[j] = {1.0 - zj, top[6] - sj[6], (sj[0] + zj * sj[1]) / alpha, std::atan(sj[0]),
                   zj * std::sqrt(1.0 + sj[0] * sj[0])};
   }
+  return e;
+}
+
+Equilibrium ShootingSolver::summarize(double tau0, double alpha) const {
+  const Shot shot = shoot(tau0, alpha);
+  Equilibrium e;
+  e.alpha = alpha;
+  e.mode = tau0 == 0.0 ? 0 : shot.interior_sign_changes + 1;
+  e.tau_free = tau0;
+  e.y_free = tau0 / alpha;
+  e.x_free = shot.depth;
+  e.t_top = shot.tau_top;
+  e.phi_top_deg = std::atan(shot.tau_top) * 180.0 / M_PI;
+  e.top_tension = std::sqrt(1.0 + shot.tau_top * shot.tau_top);
+  e.residual = shot.residual;
   return e;
 }
 

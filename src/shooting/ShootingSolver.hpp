@@ -25,6 +25,8 @@ struct Shot {
   int interior_sign_changes = 0;  // sign changes of y before the top: the mode - 1 at an equilibrium
   int zeros_to_top = 0;           // zeros of y on (0, 1], top included: drops by one at each equilibrium
   int steps = 0;
+  double tau_top = 0.0;           // tau(1): tan of the top slope
+  double depth = 0.0;             // integral_0^1 cos(phi) dz: depth of the free end below the top
 };
 
 struct ShapeSample {
@@ -73,6 +75,8 @@ class ShootingSolver {
 
   // The equilibrium quantities and shape sampled at `samples` points equally spaced in s.
   Equilibrium describe(double tau0, double alpha, int samples) const;
+  // The equilibrium quantities without the shape, from a single shot (the cheap form for branch points).
+  Equilibrium summarize(double tau0, double alpha) const;
 
  private:
   Shot shoot_to_tolerance(double tau0, double alpha, double relative_tolerance) const;

@@ -35,10 +35,10 @@ std::vector<DiagramSpecialPoint> of_type(const BifurcationDiagram& d, SpecialTyp
 }
 
 TEST(BifurcationDiagram, BranchPointsAreTheBesselValues) {
-  // The vertical state is traced up to the branch point of the last requested mode.
+  // The vertical state is traced to alpha_max = 200 and shows every alpha_n below it: n = 1..9.
   const auto bps = of_type(paper_diagram(), SpecialType::BranchPoint);
-  ASSERT_EQ(bps.size(), 5u);
-  for (int n = 1; n <= 5; ++n) {
+  ASSERT_EQ(bps.size(), 9u);
+  for (int n = 1; n <= 9; ++n) {
     const double j = linear::bessel_zero_j0(n);
     EXPECT_LT(relative(bps[n - 1].equilibrium.alpha, j * j / 4.0), 1e-10) << "mode " << n;
     EXPECT_EQ(bps[n - 1].mode, n);
@@ -52,7 +52,7 @@ TEST(BifurcationDiagram, NoFoldsAndNoFurtherBranchPointsOnModesOneToFive) {
   // Branch points detected on a mode branch would be listed with a non-zero amplitude.
   for (const auto& bp : of_type(d, SpecialType::BranchPoint)) EXPECT_EQ(bp.equilibrium.tau_free, 0.0);
   ASSERT_EQ(d.branches.size(), 6u);
-  EXPECT_EQ(d.branches[0].points.back().equilibrium.alpha, 200.0);
+  EXPECT_DOUBLE_EQ(d.branches[0].points.back().equilibrium.alpha, 200.0);
   for (int n = 1; n <= 5; ++n) {
     const DiagramBranch& b = d.branches[n];
     ASSERT_EQ(b.mode, n);

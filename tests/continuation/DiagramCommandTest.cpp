@@ -82,7 +82,7 @@ TEST_F(DiagramCommand, SpecialPointsCsvListsBranchAndLabelledPoints) {
     uz += rows[i][0] == "UZ";
     EXPECT_TRUE(rows[i][0] == "BP" || rows[i][0] == "UZ") << rows[i][0];
   }
-  EXPECT_EQ(bp, 5);
+  EXPECT_EQ(bp, 9);  // every alpha_n below alpha_max = 200 (alpha_9 = 187.6, alpha_10 = 231.5)
   EXPECT_EQ(uz, 1 + 2 + 4);  // alpha = 2: mode 1; 14.7: modes 1-2; 40.8: modes 1-4
 }
 
