@@ -86,6 +86,7 @@ TEST(ShootingSolver, IndependentOfToleranceSeriesOrderAndStartPoint) {
       EXPECT_NEAR(r.y_free, e.y_free, 1e-11 * std::abs(e.y_free)) << alpha << " mode " << mode;
       EXPECT_NEAR(r.t_top, e.t_top, 1e-11 * std::abs(e.t_top)) << alpha << " mode " << mode;
       EXPECT_NEAR(r.phi_top_deg, e.phi_top_deg, 1e-11 * std::abs(e.phi_top_deg)) << alpha << " mode " << mode;
+      EXPECT_NEAR(r.x_free, e.x_free, 1e-11 * e.x_free) << alpha << " mode " << mode;
     }
   }
 }
