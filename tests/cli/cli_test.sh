@@ -191,5 +191,14 @@ expect "interrupted run keeps the CSVs" bash -c "cd '$work/d1' && md5sum --quiet
 expect "interrupted run keeps the figures" test -s "$work/d1/diagram.png" -a -s "$work/d1/shapes.svg"
 expect "interrupted run leaves no temporary" test -z "$(find "$work/d1" -name '.*.tmp.*')"
 
+# simulate: bad input is refused before any integration.
+check "simulate mode absent" 2 "alpha_3 = 18.72175169767" -- simulate --omega 12 --mode 3 --time 1 --out "$work/sim"
+check "simulate time <= 0" 2 "--time" -- simulate --omega 12 --mode 2 --time -1 --out "$work/sim"
+check "simulate elements" 2 "--elements 1 is out of range" -- simulate --omega 12 --mode 2 --time 1 --elements 1 --out "$work/sim"
+check "simulate damping" 2 "damping" -- simulate --omega 12 --mode 2 --time 1 --damping -1 --out "$work/sim"
+check "simulate unwritable out" 2 "/proc/x" -- simulate --omega 12 --mode 2 --time 1 --out /proc/x
+check "simulate no time" 2 "--time" -- simulate --omega 12 --mode 2 --out "$work/sim"
+expect "simulate wrote nothing on bad input" test ! -e "$work/sim/summary.json"
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]
