@@ -32,6 +32,11 @@ struct Evaluation {
   Eigen::VectorXd jacobian_lambda;  // dF/dlambda, size n
 };
 
+// The evaluation of a scalar problem, F, F_u and F_lambda all 1 x 1.
+inline Evaluation scalar_evaluation(double f, double f_u, double f_lambda) {
+  return {Eigen::VectorXd::Constant(1, f), Eigen::MatrixXd::Constant(1, 1, f_u), Eigen::VectorXd::Constant(1, f_lambda)};
+}
+
 class Problem {
  public:
   virtual ~Problem() = default;

@@ -5,21 +5,11 @@
 
 namespace helicoseir::continuation {
 
-namespace {
-Evaluation scalar(double residual, double d_u, double d_lambda) {
-  Evaluation f;
-  f.residual = Eigen::VectorXd::Constant(1, residual);
-  f.jacobian_u = Eigen::MatrixXd::Constant(1, 1, d_u);
-  f.jacobian_lambda = Eigen::VectorXd::Constant(1, d_lambda);
-  return f;
-}
-}  // namespace
-
 double VerticalStateProblem::parameter(double alpha) { return 2.0 * std::sqrt(alpha); }
 
 Evaluation VerticalStateProblem::evaluate(const Eigen::VectorXd& u, double q) const {
   const shooting::Shot shot = solver_.shoot(u(0), alpha(q));
-  return scalar(shot.residual, shot.d_tau0, shot.d_alpha * 0.5 * q);
+  return scalar_evaluation(shot.residual, shot.d_tau0, shot.d_alpha * 0.5 * q);
 }
 
 double VerticalStateProblem::branch_test(const Eigen::VectorXd&, double, const Evaluation& f,
@@ -36,14 +26,14 @@ Evaluation ModeBranchProblem::evaluate(const Eigen::VectorXd& u, double p) const
   const double tau0 = a * y;
   if (tau0 == 0.0) {
     const double nan = std::numeric_limits<double>::quiet_NaN();
-    return scalar(nan, nan, nan);
+    return scalar_evaluation(nan, nan, nan);
   }
   const shooting::Shot shot = solver_.shoot(tau0, a);
   // G = R / tau0 with tau0 = e^p y: chain rule for d/dy and d/dp at fixed y.
   const double g = shot.residual / tau0;
   const double g_tau0 = (shot.d_tau0 - g) / tau0;
   const double g_alpha = shot.d_alpha / tau0;
-  return scalar(g, g_tau0 * a, a * (g_alpha + g_tau0 * y));
+  return scalar_evaluation(g, g_tau0 * a, a * (g_alpha + g_tau0 * y));
 }
 
 }  // namespace helicoseir::continuation

@@ -11,19 +11,11 @@
 namespace helicoseir::continuation {
 namespace {
 
-Evaluation scalar(double f, double f_u, double f_lambda) {
-  Evaluation e;
-  e.residual = Eigen::VectorXd::Constant(1, f);
-  e.jacobian_u = Eigen::MatrixXd::Constant(1, 1, f_u);
-  e.jacobian_lambda = Eigen::VectorXd::Constant(1, f_lambda);
-  return e;
-}
-
 // u^2 + lambda^2 = 1: folds at lambda = +-1 (u = 0).
 struct Circle : Problem {
   int dimension() const override { return 1; }
   Evaluation evaluate(const Eigen::VectorXd& u, double l) const override {
-    return scalar(u(0) * u(0) + l * l - 1.0, 2.0 * u(0), 2.0 * l);
+    return scalar_evaluation(u(0) * u(0) + l * l - 1.0, 2.0 * u(0), 2.0 * l);
   }
 };
 
@@ -32,7 +24,7 @@ struct Gelfand : Problem {
   int dimension() const override { return 1; }
   Evaluation evaluate(const Eigen::VectorXd& u, double l) const override {
     const double e = std::exp(u(0));
-    return scalar(l * e - u(0), l * e - 1.0, e);
+    return scalar_evaluation(l * e - u(0), l * e - 1.0, e);
   }
 };
 
@@ -55,7 +47,7 @@ struct BrokenLine : Problem {
   int dimension() const override { return 1; }
   Evaluation evaluate(const Eigen::VectorXd& u, double l) const override {
     const double f = l > 0.5 ? std::numeric_limits<double>::quiet_NaN() : u(0) - l;
-    return scalar(f, 1.0, -1.0);
+    return scalar_evaluation(f, 1.0, -1.0);
   }
 };
 
