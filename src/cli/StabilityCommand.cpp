@@ -322,7 +322,14 @@ std::string report(const std::vector<ancf::BranchStability>& branches,
         << ", beyond the sweep.\n\n";
       continue;
     }
-    s << "| alpha from | alpha to | unstable directions |\n|---|---|---|\n";
+    if (b.mode == 0) {
+      s << "The count steps up by one at each branch point alpha_n = j0n^2/4 (";
+      for (int n = 1; linear::critical_alpha(n) < b.points.back().alpha; ++n) {
+        s << (n > 1 ? ", " : "") << format_number(linear::critical_alpha(n), 6);
+      }
+      s << "); the table gives the sampled points.\n\n";
+    }
+    s << "| first sampled alpha | last sampled alpha | unstable directions |\n|---|---|---|\n";
     std::size_t start = 0;
     for (std::size_t i = 1; i <= b.points.size(); ++i) {
       if (i == b.points.size() || b.points[i].modal.unstable_count != b.points[start].modal.unstable_count) {
