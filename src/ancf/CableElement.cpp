@@ -125,57 +125,48 @@ AxialElement<Dim>::AxialElement(double axial_stiffness, double h, const Discreti
 }
 
 template <int Dim>
-void AxialElement<Dim>::pointwise(const Coordinates& e, PointVector& eps, Gradients& gradients) const {
+typename AxialElement<Dim>::StrainState AxialElement<Dim>::evaluate(const Coordinates& e) const {
   const int n = points();
-  eps.resize(n);
-  gradients.resize(4 * Dim, n);
+  StrainState st;
+  st.pointwise.resize(n);
+  st.gradients.resize(4 * Dim, n);
   for (int g = 0; g < n; ++g) {
     const auto& ds = slope_functions_[g];
     Eigen::Matrix<double, Dim, 1> r = Eigen::Matrix<double, Dim, 1>::Zero();
     for (int k = 0; k < 4; ++k) r += ds[k] * e.template segment<Dim>(k * Dim);
-    eps[g] = 0.5 * (r.squaredNorm() - 1.0);
-    for (int k = 0; k < 4; ++k) gradients.col(g).template segment<Dim>(k * Dim) = ds[k] * r;
+    st.pointwise[g] = 0.5 * (r.squaredNorm() - 1.0);
+    for (int k = 0; k < 4; ++k) st.gradients.col(g).template segment<Dim>(k * Dim) = ds[k] * r;
   }
+  st.projected = projection_ * st.pointwise;
+  return st;
 }
 
 template <int Dim>
 Eigen::VectorXd AxialElement<Dim>::strains(const Coordinates& e) const {
-  PointVector eps;
-  Gradients gradients;
-  pointwise(e, eps, gradients);
-  return projection_ * eps;
+  return evaluate(e).projected;
 }
 
 template <int Dim>
 double AxialElement<Dim>::energy(const Coordinates& e) const {
-  PointVector eps;
-  Gradients gradients;
-  pointwise(e, eps, gradients);
-  const PointVector projected = projection_ * eps;
-  return 0.5 * axial_stiffness_ * (weight_.array() * eps.array() * projected.array()).sum();
+  const StrainState st = evaluate(e);
+  return 0.5 * axial_stiffness_ * (weight_.array() * st.pointwise.array() * st.projected.array()).sum();
 }
 
 template <int Dim>
 typename AxialElement<Dim>::Coordinates AxialElement<Dim>::force(const Coordinates& e) const {
-  PointVector eps;
-  Gradients gradients;
-  pointwise(e, eps, gradients);
-  const PointVector projected = projection_ * eps;
-  return axial_stiffness_ * gradients * (weight_.array() * projected.array()).matrix();
+  const StrainState st = evaluate(e);
+  return axial_stiffness_ * st.gradients * (weight_.array() * st.projected.array()).matrix();
 }
 
 template <int Dim>
 typename AxialElement<Dim>::Matrix AxialElement<Dim>::tangent(const Coordinates& e) const {
-  PointVector eps;
-  Gradients gradients;
-  pointwise(e, eps, gradients);
-  const PointVector projected = projection_ * eps;
-  const Gradients projected_gradients = gradients * projection_.transpose();
-  Matrix k = axial_stiffness_ * projected_gradients * weight_.asDiagonal() * gradients.transpose();
+  const StrainState st = evaluate(e);
+  const Gradients projected_gradients = st.gradients * projection_.transpose();
+  Matrix k = axial_stiffness_ * projected_gradients * weight_.asDiagonal() * st.gradients.transpose();
   Eigen::Matrix4d geometric = Eigen::Matrix4d::Zero();
   for (int g = 0; g < points(); ++g) {
     const Eigen::Vector4d ds(slope_functions_[g].data());
-    geometric += axial_stiffness_ * weight_[g] * projected[g] * ds * ds.transpose();
+    geometric += axial_stiffness_ * weight_[g] * st.projected[g] * ds * ds.transpose();
   }
   for (int a = 0; a < 4; ++a) {
     for (int b = 0; b < 4; ++b) {

@@ -66,8 +66,13 @@ class AxialElement {
   static constexpr int kMaxPoints = 5;
   using PointVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxPoints, 1>;
   using Gradients = Eigen::Matrix<double, 4 * Dim, Eigen::Dynamic, 0, 4 * Dim, kMaxPoints>;
-  // Pointwise strains and their gradients (columns) at the Gauss points.
-  void pointwise(const Coordinates& e, PointVector& eps, Gradients& gradients) const;
+  // Pointwise strains, their gradients (columns) and the strains the energy uses, at the Gauss points.
+  struct StrainState {
+    PointVector pointwise;
+    Gradients gradients;
+    PointVector projected;
+  };
+  StrainState evaluate(const Coordinates& e) const;
 
   double axial_stiffness_;
   std::vector<std::array<double, 4>> slope_functions_;  // s_k' at each point
