@@ -89,7 +89,13 @@ TEST_F(DiagramCommand, SpecialPointsCsvListsBranchAndLabelledPoints) {
 TEST_F(DiagramCommand, FiguresAndTheirScriptsAreWritten) {
   for (const char* name : {"diagram.gp", "shapes.gp", "shapes.csv"}) EXPECT_TRUE(fs::exists(dir_ / name)) << name;
   EXPECT_NE(read(dir_ / "diagram.gp").find("set xlabel"), std::string::npos);
-  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot not installed";
+  // Without gnuplot the figures are not drawn (data and scripts still are); with it, both formats are.
+  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
+    for (const char* name : {"diagram.png", "diagram.svg", "shapes.png", "shapes.svg"}) {
+      EXPECT_FALSE(fs::exists(dir_ / name)) << name;
+    }
+    return;
+  }
   for (const char* name : {"diagram", "shapes"}) {
     const std::string png = read(dir_ / (std::string(name) + ".png"));
     EXPECT_EQ(png.substr(0, 4), "\x89PNG") << name;
