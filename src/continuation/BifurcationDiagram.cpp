@@ -27,8 +27,8 @@ std::string str(double v) {
 
 Options vertical_options(const DiagramSettings& s) {
   Options o;
-  o.ds = 0.5;
-  o.ds_max = 0.5;
+  o.ds = 1.0;  // branch points are about pi apart in q (see VerticalStateProblem)
+  o.ds_max = 1.0;
   o.lambda_max = VerticalStateProblem::parameter(s.alpha_max);
   o.detect_folds = false;  // the vertical state is a straight line in (tau0, q)
   return o;
@@ -72,14 +72,12 @@ shooting::Equilibrium DiagramBuilder::vertical(double alpha) const { return solv
 
 std::vector<double> DiagramBuilder::trace_vertical_state() {
   const VerticalStateProblem problem(solver_);
+  DiagramBranch branch;
   const Branch b = trace(problem, Eigen::VectorXd::Zero(1), kVerticalStart, Eigen::Vector2d(0.0, 1.0),
                          vertical_options(settings_), [&](const Point& p) {
+                           branch.points.push_back({problem.equilibrium(p), p.step, p.newton_iterations});
                            report("vertical state: alpha = " + str(VerticalStateProblem::alpha(p.lambda)));
                          });
-  DiagramBranch branch;
-  for (const Point& p : b.points) {
-    branch.points.push_back({vertical(VerticalStateProblem::alpha(p.lambda)), p.step, p.newton_iterations});
-  }
   diagram_.branches.push_back(std::move(branch));
   std::vector<double> critical;
   for (const SpecialPoint& sp : b.special_points) {
@@ -118,7 +116,7 @@ void DiagramBuilder::trace_mode(int mode, double alpha_n) {
   branch.points.front().equilibrium.mode = mode;
   const auto observe = [&](const Point& p) {
     const double alpha = ModeBranchProblem::alpha(p.lambda);
-    shooting::Equilibrium e = solver_.summarize(ModeBranchProblem::tau_free(p.u(0), p.lambda), alpha);
+    shooting::Equilibrium e = problem.equilibrium(p);
     if (e.mode != mode || !(p.u(0) > 0.0)) {
       throw ConvergenceError("the branch switched at the branch point alpha_" + std::to_string(mode) + " = " +
                              str(alpha_n) + " reached an equilibrium with free-end radius " + str(p.u(0)) +

@@ -1,10 +1,13 @@
 #include "continuation/Continuation.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 #include <optional>
 #include <sstream>
 #include <string>
+
+#include <boost/math/tools/toms748_solve.hpp>
 
 #include "common/Errors.hpp"
 
@@ -42,11 +45,43 @@ struct Correction {
 
 enum class EventKind { Fold, BranchPoint, Label, LambdaMax, LambdaMin };
 
+bool crosses_lambda(EventKind kind) {
+  return kind == EventKind::Label || kind == EventKind::LambdaMax || kind == EventKind::LambdaMin;
+}
+
 struct Event {
   EventKind kind;
   double label = 0.0;
   double s = 0.0;
   Point point;
+};
+
+// The cubic Hermite interpolant of the curve between consecutive points p and q, in the parameter
+// sigma = p.tangent . (x - x_p), which runs from 0 to h: it predicts points inside a step to O(h^4), so
+// that locating a special point costs one or two Newton iterations per trial instead of three or four.
+class StepInterpolant {
+ public:
+  StepInterpolant(const Point& p, const Point& q, double h)
+      : xp_(join(p)), xq_(join(q)), dp_(h * p.tangent), dq_(h / p.tangent.dot(q.tangent) * q.tangent), h_(h) {}
+
+  Eigen::VectorXd operator()(double sigma) const {
+    const double t = sigma / h_, t2 = t * t, t3 = t2 * t;
+    return (2 * t3 - 3 * t2 + 1) * xp_ + (t3 - 2 * t2 + t) * dp_ + (3 * t2 - 2 * t3) * xq_ + (t3 - t2) * dq_;
+  }
+
+  // Where the interpolant's lambda crosses `lambda` (between the ends, which bracket it).
+  double crossing(double lambda) const {
+    const Eigen::Index n = xp_.size() - 1;
+    const auto g = [&](double sigma) { return (*this)(sigma)(n) - lambda; };
+    std::uintmax_t iterations = 60;
+    const auto [a, b] = boost::math::tools::toms748_solve(g, 0.0, h_, xp_(n) - lambda, xq_(n) - lambda,
+                                                          boost::math::tools::eps_tolerance<double>(), iterations);
+    return 0.5 * (a + b);
+  }
+
+ private:
+  Eigen::VectorXd xp_, xq_, dp_, dq_;
+  double h_;
 };
 
 class Tracer {
@@ -56,21 +91,25 @@ class Tracer {
   Branch run(const Eigen::VectorXd& u0, double lambda0, const Eigen::VectorXd& direction, const Observer& observer);
 
  private:
-  Correction correct(const Eigen::VectorXd& base, const Eigen::VectorXd& direction, double s) const;
-  Point finish(const Eigen::VectorXd& x, const Eigen::VectorXd& direction) const;
+  Correction correct(const Eigen::VectorXd& predicted, const Eigen::VectorXd& normal) const;
+  Point finish(const Eigen::VectorXd& x, const Evaluation& f, const Eigen::PartialPivLU<Eigen::MatrixXd>& lu) const;
   bool acceptable(const Point& from, const Correction& c) const;
   std::vector<Event> detect(const Point& p, const Point& q, double h) const;
   Event locate(EventKind kind, double label, const Point& p, const Point& q, double h) const;
+  std::optional<Event> locate_crossing(EventKind kind, double label, const Point& p, const Point& q, double h) const;
   double test(EventKind kind, double label, const Point& point) const;
+  double target(EventKind kind, double label) const;
   [[noreturn]] void stalled(const Point& at, double ds, const Correction& last) const;
 
   const Problem& problem_;
   const Options& options_;
 };
 
-Correction Tracer::correct(const Eigen::VectorXd& base, const Eigen::VectorXd& direction, double s) const {
-  const Eigen::Index n = base.size() - 1;
-  const Eigen::VectorXd predicted = base + s * direction;
+// Newton on F = 0 and normal . (x - predicted) = 0. The accepted point is the iterate whose Newton
+// correction is below the tolerance: F, the tangent and the test functions are those of its own
+// evaluation, so no extra evaluation is spent on an iterate that would move it by less than the tolerance.
+Correction Tracer::correct(const Eigen::VectorXd& predicted, const Eigen::VectorXd& normal) const {
+  const Eigen::Index n = predicted.size() - 1;
   Eigen::VectorXd x = predicted;
   Correction c;
   double residual = 0.0;
@@ -82,18 +121,18 @@ Correction Tracer::correct(const Eigen::VectorXd& base, const Eigen::VectorXd& d
     }
     residual = f.residual.cwiseAbs().maxCoeff();
     Eigen::VectorXd rhs(n + 1);
-    rhs << -f.residual, -direction.dot(x - predicted);
-    const Eigen::VectorXd dx = bordered(f, direction).partialPivLu().solve(rhs);
+    rhs << -f.residual, -normal.dot(x - predicted);
+    const Eigen::PartialPivLU<Eigen::MatrixXd> lu = bordered(f, normal).partialPivLu();
+    const Eigen::VectorXd dx = lu.solve(rhs);
     if (!dx.allFinite()) {
       c.failure = "the bordered Jacobian is singular";
       return c;
     }
-    x += dx;
     if (dx.cwiseAbs().maxCoeff() <= options_.newton_tolerance * std::max(1.0, x.cwiseAbs().maxCoeff())) {
-      c.point = finish(x, direction);
-      if (!c.point) c.failure = "F is not finite at the converged point";
+      c.point = finish(x, f, lu);
       return c;
     }
+    x += dx;
   }
   --c.iterations;
   std::ostringstream why;
@@ -102,16 +141,16 @@ Correction Tracer::correct(const Eigen::VectorXd& base, const Eigen::VectorXd& d
   return c;
 }
 
-Point Tracer::finish(const Eigen::VectorXd& x, const Eigen::VectorXd& direction) const {
+Point Tracer::finish(const Eigen::VectorXd& x, const Evaluation& f,
+                     const Eigen::PartialPivLU<Eigen::MatrixXd>& lu) const {
   const Eigen::Index n = x.size() - 1;
   Point p;
   p.u = x.head(n);
   p.lambda = x(n);
-  const Evaluation f = problem_.evaluate(p.u, p.lambda);
-  // The tangent solves [F_u F_lambda; d^T] t = e_{n+1}: t . d > 0 keeps the orientation of d.
+  // The tangent solves [F_u F_lambda; normal^T] t = e_{n+1}: t . normal > 0 keeps the orientation.
   Eigen::VectorXd e = Eigen::VectorXd::Zero(n + 1);
   e(n) = 1.0;
-  p.tangent = bordered(f, direction).partialPivLu().solve(e).normalized();
+  p.tangent = lu.solve(e).normalized();
   p.residual_norm = f.residual.cwiseAbs().maxCoeff();
   p.branch_test = problem_.branch_test(p.u, p.lambda, f, p.tangent);
   return p;
@@ -123,50 +162,70 @@ bool Tracer::acceptable(const Point& from, const Correction& c) const {
   return from.tangent.dot(c.point->tangent) >= std::cos(options_.max_turn);
 }
 
+double Tracer::target(EventKind kind, double label) const {
+  switch (kind) {
+    case EventKind::LambdaMax: return options_.lambda_max;
+    case EventKind::LambdaMin: return options_.lambda_min;
+    default: return label;
+  }
+}
+
 double Tracer::test(EventKind kind, double label, const Point& point) const {
   switch (kind) {
     case EventKind::Fold: return point.fold_test();
     case EventKind::BranchPoint: return point.branch_test;
-    case EventKind::Label: return point.lambda - label;
-    case EventKind::LambdaMax: return point.lambda - options_.lambda_max;
-    case EventKind::LambdaMin: return point.lambda - options_.lambda_min;
+    default: return point.lambda - target(kind, label);
   }
-  return 0.0;
 }
 
-// Illinois (modified regula falsi) in the arclength s in (0, h) from p, every trial point corrected.
-Event Tracer::locate(EventKind kind, double label, const Point& p, const Point& q, double h) const {
-  const Eigen::VectorXd base = join(p);
-  double a = 0.0, ga = test(kind, label, p);
-  double b = h, gb = test(kind, label, q);
-  Event best{kind, label, h, q};
-  double best_g = std::abs(gb);
-  int retained = 0;  // which end was kept last time: -1 left, +1 right
-  double previous_s = h;
-  for (int it = 0; it < 100 && best_g > 0.0; ++it) {
-    double s = (a * gb - b * ga) / (gb - ga);
-    if (!(s > a && s < b)) s = 0.5 * (a + b);
-    const Correction c = correct(base, p.tangent, s);
-    if (!c.point) stalled(p, s, c);
-    const double g = test(kind, label, *c.point);
-    if (std::abs(g) < best_g) {
-      best = {kind, label, s, *c.point};
-      best_g = std::abs(g);
-    }
-    if ((g > 0.0) == (gb > 0.0)) {
-      b = s;
-      gb = g;
-      if (retained == -1) ga *= 0.5;
-      retained = -1;
-    } else {
-      a = s;
-      ga = g;
-      if (retained == +1) gb *= 0.5;
-      retained = +1;
-    }
-    if (b - a <= 1e-14 * h || std::abs(s - previous_s) <= 1e-15 * h) break;
-    previous_s = s;
+// A lambda crossing is the point of the curve on the hyperplane lambda = target itself: one correction
+// from the interpolated prediction. It fails only where that hyperplane is tangent to the curve (a fold
+// at the target), and the caller then falls back to root finding in the arclength.
+std::optional<Event> Tracer::locate_crossing(EventKind kind, double label, const Point& p, const Point& q,
+                                             double h) const {
+  const Eigen::Index n = p.u.size();
+  const StepInterpolant curve(p, q, h);
+  const double lambda = target(kind, label);
+  const double sigma = curve.crossing(lambda);
+  Eigen::VectorXd predicted = curve(sigma);
+  predicted(n) = lambda;
+  Eigen::VectorXd normal = Eigen::VectorXd::Zero(n + 1);
+  normal(n) = p.tangent(n) > 0.0 ? 1.0 : -1.0;  // keeps the tangent oriented along the tracing direction
+  const Correction c = correct(predicted, normal);
+  if (!c.point || !c.point->tangent.allFinite() || p.tangent.dot(c.point->tangent) < std::cos(options_.max_turn)) {
+    return std::nullopt;
   }
+  Event e{kind, label, sigma, *c.point};
+  e.point.step = sigma;
+  return e;
+}
+
+// A sign change of a test function is located by TOMS 748 (Alefeld, Potra and Shi) in the interpolant's
+// parameter, every trial point corrected onto the curve.
+Event Tracer::locate(EventKind kind, double label, const Point& p, const Point& q, double h) const {
+  if (crosses_lambda(kind)) {
+    if (auto direct = locate_crossing(kind, label, p, q, h)) return *direct;
+  }
+  const StepInterpolant curve(p, q, h);
+  const double gp = test(kind, label, p), gq = test(kind, label, q);
+  // A trial whose Newton distance to the root, |g| / (mean slope of g over the step), is below 1e-14 h
+  // is the root: closing the bracket as well would only chase the rounding noise of g.
+  const double resolved = 1e-14 * std::abs(gq - gp);
+  Event best{kind, label, h, q};
+  double best_g = std::abs(gq);
+  const auto g = [&](double sigma) {
+    const Correction c = correct(curve(sigma), p.tangent);
+    if (!c.point) stalled(p, sigma, c);
+    const double value = test(kind, label, *c.point);
+    if (std::abs(value) < best_g) {
+      best = {kind, label, sigma, *c.point};
+      best_g = std::abs(value);
+    }
+    return std::abs(value) <= resolved ? 0.0 : value;
+  };
+  std::uintmax_t iterations = 100;
+  boost::math::tools::toms748_solve(g, 0.0, h, gp, gq, [&](double a, double b) { return b - a <= 1e-14 * h; },
+                                    iterations);
   best.point.step = best.s;
   return best;
 }
@@ -200,7 +259,7 @@ void Tracer::stalled(const Point& at, double ds, const Correction& last) const {
 Branch Tracer::run(const Eigen::VectorXd& u0, double lambda0, const Eigen::VectorXd& direction,
                    const Observer& observer) {
   Branch branch;
-  const Correction start = correct(join(u0, lambda0), direction.normalized(), 0.0);
+  const Correction start = correct(join(u0, lambda0), direction.normalized());
   if (!start.point) {
     std::ostringstream msg;
     msg << "the continuation start at lambda = " << lambda0 << " is not near a solution: " << start.failure;
@@ -212,7 +271,7 @@ Branch Tracer::run(const Eigen::VectorXd& u0, double lambda0, const Eigen::Vecto
   int special = 0;
   while (static_cast<int>(branch.points.size()) < options_.max_points) {
     const Point p = branch.points.back();
-    const Correction c = correct(join(p), p.tangent, ds);
+    const Correction c = correct(join(p) + ds * p.tangent, p.tangent);
     if (!acceptable(p, c)) {
       ds *= 0.5;
       if (ds < options_.ds_min) stalled(p, ds, c);

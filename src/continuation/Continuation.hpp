@@ -7,11 +7,12 @@
 // after fast Newton convergence and halves after a failure; each point records the step that reached it.
 //
 // Special points are detected by sign changes of test functions between consecutive points and then
-// located on the curve by a safeguarded secant (Illinois) iteration in the arclength, every trial point
-// being corrected onto the curve:
+// located inside the step, predicted by the cubic Hermite interpolant of the two points:
 //   - folds (LP): the lambda component of the tangent changes sign;
 //   - branch points (BP): Problem::branch_test changes sign;
-//   - labels (UZ): lambda crosses a user-given value.
+//   - labels (UZ) and the end lambda_max / lambda_min: lambda crosses the value.
+// Test-function zeros are found by TOMS 748 in the step's parameter, every trial point corrected onto the
+// curve; a lambda crossing is corrected directly on the hyperplane lambda = value.
 //
 // Usage:
 //   MyProblem problem;                   // derives from continuation::Problem
@@ -57,7 +58,9 @@ struct Options {
   double growth = 1.5;     // step factor after fast convergence
   int fast_iterations = 4;           // Newton iterations (with the last, confirming one) that count as fast
   int max_newton_iterations = 10;
-  double newton_tolerance = 1e-11;   // on max |Newton step| in (u, lambda)
+  // On max |Newton step| in (u, lambda), relative to max(1, max |x|): a point is accepted at the iterate
+  // whose next Newton step would be below it, so it is within about this distance of the curve.
+  double newton_tolerance = 1e-13;
   double max_turn = 0.35;            // largest angle (rad) between consecutive tangents; guards branch jumps
   double lambda_min = -std::numeric_limits<double>::infinity();
   double lambda_max = std::numeric_limits<double>::infinity();

@@ -5,10 +5,20 @@
 
 namespace helicoseir::continuation {
 
+const shooting::Shot& RememberingShooter::shoot(double tau0, double alpha) const {
+  last_ = solver_.shoot(tau0, alpha);
+  return *last_;
+}
+
+shooting::Equilibrium RememberingShooter::summarize(double tau0, double alpha) const {
+  if (last_ && last_->tau0 == tau0 && last_->alpha == alpha) return shooting::ShootingSolver::summarize(*last_);
+  return shooting::ShootingSolver::summarize(shoot(tau0, alpha));
+}
+
 double VerticalStateProblem::parameter(double alpha) { return 2.0 * std::sqrt(alpha); }
 
 Evaluation VerticalStateProblem::evaluate(const Eigen::VectorXd& u, double q) const {
-  const shooting::Shot shot = solver_.shoot(u(0), alpha(q));
+  const shooting::Shot& shot = shooter_.shoot(u(0), alpha(q));
   return scalar_evaluation(shot.residual, shot.d_tau0, shot.d_alpha * 0.5 * q);
 }
 
@@ -28,7 +38,7 @@ Evaluation ModeBranchProblem::evaluate(const Eigen::VectorXd& u, double p) const
     const double nan = std::numeric_limits<double>::quiet_NaN();
     return scalar_evaluation(nan, nan, nan);
   }
-  const shooting::Shot shot = solver_.shoot(tau0, a);
+  const shooting::Shot& shot = shooter_.shoot(tau0, a);
   // G = R / tau0 with tau0 = e^p y: chain rule for d/dy and d/dp at fixed y.
   const double g = shot.residual / tau0;
   const double g_tau0 = (shot.d_tau0 - g) / tau0;

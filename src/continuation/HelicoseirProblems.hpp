@@ -7,14 +7,31 @@
 //   - a non-trivial branch in the free-end radius y = tau0 / alpha (bounded by 1) and p = log(alpha),
 //     with the deflated residual R / tau0, which removes the vertical root: near a branch point the
 //     branch is then a regular curve p ~ p_n + c y^2 instead of a pitchfork crossing the vertical state.
+// Both remember their last shot: the corrector's last evaluation is the accepted point's, so the
+// equilibrium quantities of a traced point cost no new integration.
+#include <optional>
+
 #include "continuation/Continuation.hpp"
 #include "shooting/ShootingSolver.hpp"
 
 namespace helicoseir::continuation {
 
+// The solver with a memory of one shot. Not shareable between threads.
+class RememberingShooter {
+ public:
+  explicit RememberingShooter(const shooting::ShootingSolver& solver) : solver_(solver) {}
+  const shooting::Shot& shoot(double tau0, double alpha) const;
+  // From the remembered shot when it was taken at (tau0, alpha), else from a new one.
+  shooting::Equilibrium summarize(double tau0, double alpha) const;
+
+ private:
+  const shooting::ShootingSolver& solver_;
+  mutable std::optional<shooting::Shot> last_;
+};
+
 class VerticalStateProblem : public Problem {
  public:
-  explicit VerticalStateProblem(const shooting::ShootingSolver& solver) : solver_(solver) {}
+  explicit VerticalStateProblem(const shooting::ShootingSolver& solver) : shooter_(solver) {}
   static double alpha(double q) { return 0.25 * q * q; }
   static double parameter(double alpha);
 
@@ -23,14 +40,15 @@ class VerticalStateProblem : public Problem {
   // dR/dtau0 at tau0 = 0: the linearized problem's characteristic function, zero exactly at alpha_n.
   double branch_test(const Eigen::VectorXd& u, double q, const Evaluation& f,
                      const Eigen::VectorXd& tangent) const override;
+  shooting::Equilibrium equilibrium(const Point& p) const { return shooter_.summarize(0.0, alpha(p.lambda)); }
 
  private:
-  const shooting::ShootingSolver& solver_;
+  RememberingShooter shooter_;
 };
 
 class ModeBranchProblem : public Problem {
  public:
-  explicit ModeBranchProblem(const shooting::ShootingSolver& solver) : solver_(solver) {}
+  explicit ModeBranchProblem(const shooting::ShootingSolver& solver) : shooter_(solver) {}
   static double alpha(double p);
   static double parameter(double alpha);
   static double tau_free(double y, double p) { return alpha(p) * y; }
@@ -38,9 +56,12 @@ class ModeBranchProblem : public Problem {
   int dimension() const override { return 1; }
   // Not finite on the vertical state y = 0, where the deflated residual is 0/0.
   Evaluation evaluate(const Eigen::VectorXd& u, double p) const override;
+  shooting::Equilibrium equilibrium(const Point& p) const {
+    return shooter_.summarize(tau_free(p.u(0), p.lambda), alpha(p.lambda));
+  }
 
  private:
-  const shooting::ShootingSolver& solver_;
+  RememberingShooter shooter_;
 };
 
 }  // namespace helicoseir::continuation

@@ -157,13 +157,14 @@ Equilibrium ShootingSolver::describe(double tau0, double alpha, int samples) con
   return e;
 }
 
-Equilibrium ShootingSolver::summarize(double tau0, double alpha) const {
-  const Shot shot = shoot(tau0, alpha);
+Equilibrium ShootingSolver::summarize(double tau0, double alpha) const { return summarize(shoot(tau0, alpha)); }
+
+Equilibrium ShootingSolver::summarize(const Shot& shot) {
   Equilibrium e;
-  e.alpha = alpha;
-  e.mode = tau0 == 0.0 ? 0 : shot.interior_sign_changes + 1;
-  e.tau_free = tau0;
-  e.y_free = tau0 / alpha;
+  e.alpha = shot.alpha;
+  e.mode = shot.tau0 == 0.0 ? 0 : shot.interior_sign_changes + 1;
+  e.tau_free = shot.tau0;
+  e.y_free = shot.tau0 / shot.alpha;
   e.x_free = shot.depth;
   e.t_top = shot.tau_top;
   e.phi_top_deg = std::atan(shot.tau_top) * 180.0 / M_PI;
@@ -241,11 +242,10 @@ Equilibrium ShootingSolver::refine(double alpha, double tau0_guess, int samples)
     step = std::clamp(step, -0.5 * std::abs(t), 0.5 * (alpha - std::abs(t)));
     t += step;
     history << " " << std::abs(g.value);
+    // Newton converges quadratically here: after a step this small, t is at the rounding floor.
     if (std::abs(step) <= 1e-12 * std::abs(t)) {
-      const Deflated last = deflate(shoot(t, alpha));
-      t -= last.value / last.slope;
       Equilibrium e = describe(t, alpha, samples);
-      e.newton_iterations = it + 1;
+      e.newton_iterations = it;
       return e;
     }
   }

@@ -77,6 +77,8 @@ class ShootingSolver {
   Equilibrium describe(double tau0, double alpha, int samples) const;
   // The equilibrium quantities without the shape, from a single shot (the cheap form for branch points).
   Equilibrium summarize(double tau0, double alpha) const;
+  // The same from a shot already taken.
+  static Equilibrium summarize(const Shot& shot);
 
  private:
   Shot shoot_to_tolerance(double tau0, double alpha, double relative_tolerance) const;
