@@ -42,11 +42,24 @@ std::string shapes_csv(const BifurcationDiagram& d) {
   return out.str();
 }
 
-// Modes of the labelled points, grouped by labelled alpha in ascending order.
-std::map<double, std::vector<int>> labelled_modes(const BifurcationDiagram& d) {
-  std::map<double, std::vector<int>> panels;
+// One labelled point's shape: its mode and its data rows in shapes.csv (0 = the first after the header).
+struct ShapeCurve {
+  int mode;
+  std::size_t first_row;
+  std::size_t last_row;
+};
+
+// The shapes of the labelled points in the row order of shapes_csv, grouped by labelled alpha in
+// ascending order. Plotting a row range (`every`) instead of filtering every row of the file by alpha
+// and mode draws the same figure several times faster.
+std::map<double, std::vector<ShapeCurve>> labelled_shapes(const BifurcationDiagram& d) {
+  std::map<double, std::vector<ShapeCurve>> panels;
+  std::size_t row = 0;
   for (const auto& p : d.special_points) {
-    if (p.type == SpecialType::Label) panels[p.equilibrium.alpha].push_back(p.mode);
+    if (p.type != SpecialType::Label || p.equilibrium.shape.empty()) continue;
+    const std::size_t rows = p.equilibrium.shape.size();
+    panels[p.equilibrium.alpha].push_back({p.mode, row, row + rows - 1});
+    row += rows;
   }
   return panels;
 }
@@ -149,7 +162,7 @@ output::Figure diagram_figure(const BifurcationDiagram& d, bool log_alpha, const
 }
 
 output::Figure shapes_figure(const BifurcationDiagram& d) {
-  const auto panels = labelled_modes(d);
+  const auto panels = labelled_shapes(d);
   const int count = std::max<int>(1, static_cast<int>(panels.size()));
   const int columns = std::min(count, 3);
   const int rows = (count + columns - 1) / columns;
@@ -162,12 +175,12 @@ output::Figure shapes_figure(const BifurcationDiagram& d) {
         "set xrange [-1.05:1.05]\n"
         "set yrange [1.05:-0.05]\n"
         "set key bottom left font ',9'\n";
-  for (const auto& [alpha, modes] : panels) {
-    const std::string a = format_number(alpha);
-    gp << "set title 'alpha = " << a << "'\nplot ";
-    for (std::size_t i = 0; i < modes.size(); ++i) {
-      gp << (i ? ", \\\n  " : "") << "'shapes.csv' using (column(1) == " << a << " && column(2) == " << modes[i]
-         << " ? $5 : NaN):4 with lines lw 2 lt " << modes[i] << " title 'mode " << modes[i] << "'";
+  for (const auto& [alpha, curves] : panels) {
+    gp << "set title 'alpha = " << format_number(alpha) << "'\nplot ";
+    for (std::size_t i = 0; i < curves.size(); ++i) {
+      const ShapeCurve& c = curves[i];
+      gp << (i ? ", \\\n  " : "") << "'shapes.csv' every ::" << c.first_row << "::" << c.last_row
+         << " using 5:4 with lines lw 2 lt " << c.mode << " title 'mode " << c.mode << "'";
     }
     gp << '\n';
   }
@@ -194,8 +207,9 @@ int run_diagram(const DiagramOptions& o) {
       continuation::compute_diagram(settings, [&](const std::string& message) { progress.update(message); });
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   progress.update("writing figures");
-  const bool drawn = output::render(o.out, diagram_figure(d, o.log_alpha, "diagram"));
-  if (!o.at.empty()) output::render(o.out, shapes_figure(d));
+  std::vector<output::Figure> figures{diagram_figure(d, o.log_alpha, "diagram")};
+  if (!o.at.empty()) figures.push_back(shapes_figure(d));
+  const bool drawn = output::render(o.out, figures);
   progress.finish();
   std::cout << summary(d, seconds, o.out, !o.at.empty(), drawn);
   return 0;

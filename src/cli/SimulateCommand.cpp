@@ -218,8 +218,8 @@ int run_simulate(const SimulateOptions& o) {
   write_file_atomically(dir / "trajectory.csv", centerline_csv(r, model, 1));
   const std::string caption = title(o, run);
   const auto every = static_cast<std::size_t>(std::max(1.0, std::round(o.frame_interval / run.sample_interval)));
-  output::render(dir, frames_figure(centerline_csv(r, model, every), caption));
-  output::render(dir, history_figure(history_csv(r, model), caption, r.y_free_mode1));
+  output::render(dir, {frames_figure(centerline_csv(r, model, every), caption),
+                       history_figure(history_csv(r, model), caption, r.y_free_mode1)});
   if (o.gif) {
     const auto gif_every = static_cast<std::size_t>(std::max(1.0, std::round(0.02 / run.sample_interval)));
     write_animation(dir, centerline_csv(r, model, gif_every), (r.samples.size() + gif_every - 1) / gif_every,

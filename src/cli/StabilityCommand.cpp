@@ -393,9 +393,8 @@ void write_stability_outputs(const std::string& dir, const std::vector<ancf::Bra
   std::vector<ancf::EquilibriumStability> cases;
   for (const PaperCase& c : kPaperCases) cases.push_back(analyze_point(c.alpha, c.mode, analysis));
   const std::string csv = stability_csv(branches, o);
-  output::render(dir, eigenvalue_figure(branches, csv, o));
-  output::render(dir, diagram_figure(branches));
-  output::render(dir, unstable_modes_figure(cases, analysis));
+  output::render(dir, {eigenvalue_figure(branches, csv, o), diagram_figure(branches),
+                       unstable_modes_figure(cases, analysis)});
   write_file_atomically(std::filesystem::path(dir) / "report.md", report(branches, cases, o, analysis));
 }
 

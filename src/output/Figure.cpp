@@ -22,7 +22,10 @@ namespace {
 
 bool g_rendering = true;
 
-bool gnuplot_available() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
+bool gnuplot_available() {
+  static const bool available = std::system("command -v gnuplot >/dev/null 2>&1") == 0;
+  return available;
+}
 
 // One terminal's rendering, running in its own gnuplot process into a temporary file. gnuplot writes
 // through a descriptor it inherits (/dev/fd/N), never by name: after Ctrl-C removed the temporary, a
@@ -66,18 +69,26 @@ class Rendering {
 
 void set_rendering(bool enabled) { g_rendering = enabled; }
 
-bool render(const fs::path& dir, const Figure& f) {
-  for (const DataFile& d : f.data) write_file_atomically(dir / d.name, d.content);
-  write_file_atomically(dir / (f.name + ".gp"),
-                        "# " + f.name + ": choose a terminal and output, then `load '" + f.name + ".gp'`\n" +
-                            figure_preamble() + f.script);
+bool render(const fs::path& dir, const Figure& figure) { return render(dir, std::vector<Figure>{figure}); }
+
+bool render(const fs::path& dir, const std::vector<Figure>& figures) {
+  for (const Figure& f : figures) {
+    for (const DataFile& d : f.data) write_file_atomically(dir / d.name, d.content);
+    write_file_atomically(dir / (f.name + ".gp"),
+                          "# " + f.name + ": choose a terminal and output, then `load '" + f.name + ".gp'`\n" +
+                              figure_preamble() + f.script);
+  }
   if (!g_rendering || !gnuplot_available()) return false;
-  // PNG and SVG render concurrently, one gnuplot each.
-  Rendering png(dir, f, "pngcairo enhanced font 'Sans,12'", ".png");
-  Rendering svg(dir, f, "svg enhanced font 'Sans,12' background rgb 'white'", ".svg");
-  const bool png_done = png.finish();
-  const bool svg_done = svg.finish();
-  return png_done && svg_done;
+  // Every figure's PNG and SVG render concurrently, one gnuplot each.
+  std::vector<std::unique_ptr<Rendering>> renderings;
+  for (const Figure& f : figures) {
+    renderings.push_back(std::make_unique<Rendering>(dir, f, "pngcairo enhanced font 'Sans,12'", ".png"));
+    renderings.push_back(
+        std::make_unique<Rendering>(dir, f, "svg enhanced font 'Sans,12' background rgb 'white'", ".svg"));
+  }
+  bool all_done = true;
+  for (const auto& r : renderings) all_done = r->finish() && all_done;
+  return all_done;
 }
 
 }  // namespace helicoseir::output

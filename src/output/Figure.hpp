@@ -31,5 +31,7 @@ void set_rendering(bool enabled);
 // Writes the data files and NAME.gp into `dir`, then NAME.png and NAME.svg when gnuplot is available.
 // Returns false (and writes only data and script) when gnuplot is missing or fails.
 bool render(const std::filesystem::path& dir, const Figure& figure);
+// The same for several figures, all rendered concurrently; true when every one was drawn.
+bool render(const std::filesystem::path& dir, const std::vector<Figure>& figures);
 
 }  // namespace helicoseir::output
