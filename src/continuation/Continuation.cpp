@@ -61,8 +61,14 @@ struct Event {
 // that locating a special point costs one or two Newton iterations per trial instead of three or four.
 class StepInterpolant {
  public:
-  StepInterpolant(const Point& p, const Point& q, double h)
-      : xp_(join(p)), xq_(join(q)), dp_(h * p.tangent), dq_(h / p.tangent.dot(q.tangent) * q.tangent), h_(h) {}
+  StepInterpolant(const Point& p, const Point& q)
+      : xp_(join(p)),
+        xq_(join(q)),
+        h_(p.tangent.dot(xq_ - xp_)),
+        dp_(h_ * p.tangent),
+        dq_(h_ / p.tangent.dot(q.tangent) * q.tangent) {}
+
+  double length() const { return h_; }
 
   Eigen::VectorXd operator()(double sigma) const {
     const double t = sigma / h_, t2 = t * t, t3 = t2 * t;
@@ -80,8 +86,9 @@ class StepInterpolant {
   }
 
  private:
-  Eigen::VectorXd xp_, xq_, dp_, dq_;
+  Eigen::VectorXd xp_, xq_;
   double h_;
+  Eigen::VectorXd dp_, dq_;
 };
 
 class Tracer {
@@ -91,12 +98,13 @@ class Tracer {
   Branch run(const Eigen::VectorXd& u0, double lambda0, const Eigen::VectorXd& direction, const Observer& observer);
 
  private:
+  Eigen::VectorXd predict(const std::vector<Point>& points, double ds) const;
   Correction correct(const Eigen::VectorXd& predicted, const Eigen::VectorXd& normal) const;
   Point finish(const Eigen::VectorXd& x, const Evaluation& f, const Eigen::PartialPivLU<Eigen::MatrixXd>& lu) const;
   bool acceptable(const Point& from, const Correction& c) const;
-  std::vector<Event> detect(const Point& p, const Point& q, double h) const;
-  Event locate(EventKind kind, double label, const Point& p, const Point& q, double h) const;
-  std::optional<Event> locate_crossing(EventKind kind, double label, const Point& p, const Point& q, double h) const;
+  std::vector<Event> detect(const Point& p, const Point& q) const;
+  Event locate(EventKind kind, double label, const Point& p, const Point& q) const;
+  std::optional<Event> locate_crossing(EventKind kind, double label, const Point& p, const Point& q) const;
   double test(EventKind kind, double label, const Point& point) const;
   double target(EventKind kind, double label) const;
   [[noreturn]] void stalled(const Point& at, double ds, const Correction& last) const;
@@ -104,6 +112,20 @@ class Tracer {
   const Problem& problem_;
   const Options& options_;
 };
+
+// The next point at step ds from the last: the cubic through the last two points, extrapolated one step,
+// is off the curve by O(ds^4) instead of the tangent line's O(ds^2), which saves a Newton iteration in
+// about a third of the steps. The first step has only the tangent.
+Eigen::VectorXd Tracer::predict(const std::vector<Point>& points, double ds) const {
+  const Point& p = points.back();
+  const Eigen::VectorXd on_tangent = join(p) + ds * p.tangent;
+  if (points.size() < 2) return on_tangent;
+  const Point& previous = points[points.size() - 2];
+  const StepInterpolant curve(previous, p);
+  const Eigen::VectorXd x = curve(curve.length() + ds * previous.tangent.dot(p.tangent));
+  // Onto the corrector's hyperplane p.tangent . (x - x_p) = ds, so that the step is exactly ds.
+  return x + p.tangent.dot(on_tangent - x) * p.tangent;
+}
 
 // Newton on F = 0 and normal . (x - predicted) = 0. The accepted point is the iterate whose Newton
 // correction is below the tolerance: F, the tangent and the test functions are those of its own
@@ -181,10 +203,9 @@ double Tracer::test(EventKind kind, double label, const Point& point) const {
 // A lambda crossing is the point of the curve on the hyperplane lambda = target itself: one correction
 // from the interpolated prediction. It fails only where that hyperplane is tangent to the curve (a fold
 // at the target), and the caller then falls back to root finding in the arclength.
-std::optional<Event> Tracer::locate_crossing(EventKind kind, double label, const Point& p, const Point& q,
-                                             double h) const {
+std::optional<Event> Tracer::locate_crossing(EventKind kind, double label, const Point& p, const Point& q) const {
   const Eigen::Index n = p.u.size();
-  const StepInterpolant curve(p, q, h);
+  const StepInterpolant curve(p, q);
   const double lambda = target(kind, label);
   const double sigma = curve.crossing(lambda);
   Eigen::VectorXd predicted = curve(sigma);
@@ -202,11 +223,12 @@ std::optional<Event> Tracer::locate_crossing(EventKind kind, double label, const
 
 // A sign change of a test function is located by TOMS 748 (Alefeld, Potra and Shi) in the interpolant's
 // parameter, every trial point corrected onto the curve.
-Event Tracer::locate(EventKind kind, double label, const Point& p, const Point& q, double h) const {
+Event Tracer::locate(EventKind kind, double label, const Point& p, const Point& q) const {
   if (crosses_lambda(kind)) {
-    if (auto direct = locate_crossing(kind, label, p, q, h)) return *direct;
+    if (auto direct = locate_crossing(kind, label, p, q)) return *direct;
   }
-  const StepInterpolant curve(p, q, h);
+  const StepInterpolant curve(p, q);
+  const double h = curve.length();
   const double gp = test(kind, label, p), gq = test(kind, label, q);
   // A trial whose Newton distance to the root, |g| / (mean slope of g over the step), is below 1e-14 h
   // is the root: closing the bracket as well would only chase the rounding noise of g.
@@ -230,12 +252,12 @@ Event Tracer::locate(EventKind kind, double label, const Point& p, const Point& 
   return best;
 }
 
-std::vector<Event> Tracer::detect(const Point& p, const Point& q, double h) const {
+std::vector<Event> Tracer::detect(const Point& p, const Point& q) const {
   std::vector<Event> events;
   auto check = [&](EventKind kind, double label) {
     const double gp = test(kind, label, p);
     const double gq = test(kind, label, q);
-    if ((gp < 0.0 && gq >= 0.0) || (gp > 0.0 && gq <= 0.0)) events.push_back(locate(kind, label, p, q, h));
+    if ((gp < 0.0 && gq >= 0.0) || (gp > 0.0 && gq <= 0.0)) events.push_back(locate(kind, label, p, q));
   };
   if (options_.detect_folds) check(EventKind::Fold, 0.0);
   if (options_.detect_branch_points) check(EventKind::BranchPoint, 0.0);
@@ -271,7 +293,7 @@ Branch Tracer::run(const Eigen::VectorXd& u0, double lambda0, const Eigen::Vecto
   int special = 0;
   while (static_cast<int>(branch.points.size()) < options_.max_points) {
     const Point p = branch.points.back();
-    const Correction c = correct(join(p) + ds * p.tangent, p.tangent);
+    const Correction c = correct(predict(branch.points, ds), p.tangent);
     if (!acceptable(p, c)) {
       ds *= 0.5;
       if (ds < options_.ds_min) stalled(p, ds, c);
@@ -280,7 +302,7 @@ Branch Tracer::run(const Eigen::VectorXd& u0, double lambda0, const Eigen::Vecto
     Point q = *c.point;
     q.step = ds;
     q.newton_iterations = c.iterations;
-    for (Event& e : detect(p, q, ds)) {
+    for (Event& e : detect(p, q)) {
       const auto terminate = [&](StopReason reason) {
         branch.points.push_back(e.point);
         if (observer) observer(e.point);
