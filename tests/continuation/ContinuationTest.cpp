@@ -134,6 +134,40 @@ TEST(Continuation, LabelsAreLocatedOnEveryCrossing) {
   EXPECT_NEAR(uz[2].point.lambda, -0.25, 1e-13);
   EXPECT_NEAR(uz[2].point.u(0), -std::sqrt(1.0 - 0.0625), 1e-12);
   EXPECT_DOUBLE_EQ(uz[2].label, -0.25);
+  // Each is corrected on the hyperplane lambda = label itself.
+  for (const auto& p : uz) EXPECT_EQ(p.point.lambda, p.label);
+}
+
+// The circle, counting its evaluations.
+struct CountingCircle : Circle {
+  mutable int evaluations = 0;
+  Evaluation evaluate(const Eigen::VectorXd& u, double l) const override {
+    ++evaluations;
+    return Circle::evaluate(u, l);
+  }
+};
+
+TEST(Continuation, CubicPredictorNeedsFewerNewtonIterationsThanTheTangent) {
+  // At step 0.1 the tangent line misses the unit circle by 1 - cos(0.1) ~ 5e-3, which takes four
+  // evaluations to bring below the tolerance; the cubic through the last two points misses it by O(1e-6)
+  // and needs at most three (the last one confirming). The first step has only the tangent.
+  Options o;
+  o.ds = 0.1;
+  o.ds_max = 0.1;
+  o.max_points = 12;
+  o.detect_folds = false;
+  o.detect_branch_points = false;
+  const CountingCircle circle;
+  const Branch b = trace(circle, vec({1.0}), 0.0, vec({0.0, 1.0}), o);
+  ASSERT_EQ(b.points.size(), 12u);
+  EXPECT_EQ(b.points[1].newton_iterations, 4);
+  for (std::size_t i = 2; i < b.points.size(); ++i) EXPECT_LE(b.points[i].newton_iterations, 3) << i;
+  // Every evaluation belongs to a Newton iteration: none is spent re-evaluating the accepted point.
+  int iterations = 0;
+  for (const Point& p : b.points) iterations += p.newton_iterations;
+  EXPECT_EQ(circle.evaluations, iterations + 1);  // + 1: the start, corrected with zero iterations counted
+  // An accepted point is within the Newton tolerance 1e-13 of the curve: |F| <= |grad F| 1e-13 = 2e-13.
+  for (const Point& p : b.points) EXPECT_LT(std::abs(p.u(0) * p.u(0) + p.lambda * p.lambda - 1.0), 3e-13);
 }
 
 TEST(Continuation, TrivialStateBranchPointsFromBorderedDeterminant) {
