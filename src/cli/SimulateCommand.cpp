@@ -2,10 +2,8 @@
 
 #include <cmath>
 #include <cstdlib>
-#include <gnuplot-iostream.h>
 #include <iostream>
 #include <sstream>
-#include <unistd.h>
 
 #include "cli/Commands.hpp"
 #include "cli/Serialize.hpp"
@@ -121,31 +119,20 @@ output::Figure history_figure(const std::string& data, const std::string& captio
   return f;
 }
 
-// animation.gif through gnuplot's gif terminal, written to a temporary name and renamed when complete.
-void write_animation(const fs::path& dir, const std::string& data, std::size_t frames, double frame_interval,
-                     const std::string& caption, double reach) {
-  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) return;
-  write_file_atomically(dir / "animation.csv", data);
-  const fs::path tmp = dir / (".animation.gif.tmp." + std::to_string(::getpid()));
-  {
-    Gnuplot gp("gnuplot 1>&2");
-    gp << "cd '" << dir.string() << "'\n"
-       << "set terminal gif animate delay 5 size 600,700 font 'Sans,11'\n"
-       << "set output '" << tmp.filename().string() << "'\n"
-       << output::figure_preamble() << "set key off\nset size ratio -1\n"
-       << "set xlabel 'y (m)'\nset ylabel 'x (m)'\n"
-       << "set xrange [" << -reach << ":" << reach << "]\nset yrange [" << reach << ":-0.05] \n"
-       << "do for [k=0:" << frames - 1 << "] {\n"
-       << "  set title sprintf('" << caption << "\\nt = %.2f s', k * " << frame_interval << ") noenhanced\n"
-       << "  plot 'animation.csv' index k using 4:3 with linespoints lw 2 pt 7 ps 0.4 lc rgb '#1f3a93'\n}\n"
-       << "set output\n";
-  }
-  std::error_code ec;
-  if (fs::exists(tmp) && fs::file_size(tmp, ec) > 0) {
-    fs::rename(tmp, dir / "animation.gif", ec);
-  } else {
-    fs::remove(tmp, ec);
-  }
+// animation.gif: one frame per data block of animation.csv.
+output::Figure animation_figure(const std::string& data, std::size_t frames, double frame_interval,
+                                const std::string& caption, double reach) {
+  std::ostringstream s;
+  s << "set key off\nset size ratio -1\n"
+    << "set xlabel 'y (m)'\nset ylabel 'x (m)'\n"
+    << "set xrange [" << -reach << ":" << reach << "]\nset yrange [" << reach << ":-0.05]\n"
+    << "do for [k=0:" << frames - 1 << "] {\n"
+    << "  set title sprintf('" << caption << "\\nt = %.2f s', k * " << frame_interval << ") noenhanced\n"
+    << "  plot 'animation.csv' index k using 4:3 with linespoints lw 2 pt 7 ps 0.4 lc rgb '#1f3a93'\n}\n";
+  output::Figure f{"animation", s.str(), {{"animation.csv", data}}};
+  f.width = 600;
+  f.height = 700;
+  return f;
 }
 
 }  // namespace
@@ -222,8 +209,12 @@ int run_simulate(const SimulateOptions& o) {
                        history_figure(history_csv(r, model), caption, r.y_free_mode1)});
   if (o.gif) {
     const auto gif_every = static_cast<std::size_t>(std::max(1.0, std::round(0.02 / run.sample_interval)));
-    write_animation(dir, centerline_csv(r, model, gif_every), (r.samples.size() + gif_every - 1) / gif_every,
-                    static_cast<double>(gif_every) * run.sample_interval, caption, 1.05 * run.cable.length);
+    output::render_animation(dir,
+                             animation_figure(centerline_csv(r, model, gif_every),
+                                              (r.samples.size() + gif_every - 1) / gif_every,
+                                              static_cast<double>(gif_every) * run.sample_interval, caption,
+                                              1.05 * run.cable.length),
+                             5);
   }
   std::cout << dump(summary);
   return 0;

@@ -27,6 +27,10 @@ bool gnuplot_available() {
   return available;
 }
 
+// gnuplot's messages go to our stderr, except the gif terminal's frame count, which is chatter.
+const char* const kGnuplot =
+    "gnuplot 2>&1 >/dev/null | { grep -v ' frames in animation sequence$' >&2 || true; }";
+
 // One terminal's rendering, running in its own gnuplot process into a temporary file. gnuplot writes
 // through a descriptor it inherits (/dev/fd/N), never by name: after Ctrl-C removed the temporary, a
 // gnuplot that is still starting up then cannot create it again and leave it behind.
@@ -35,7 +39,7 @@ class Rendering {
   Rendering(const fs::path& dir, const Figure& f, const std::string& terminal, const std::string& ext)
       : tmp_(dir / (f.name + ext)),
         fd_(::open(tmp_.path().c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644)),
-        gnuplot_(std::make_unique<Gnuplot>("gnuplot 1>&2")) {
+        gnuplot_(std::make_unique<Gnuplot>(kGnuplot)) {
     *gnuplot_ << "cd '" << dir.string() << "'\n"
               << "set terminal " << terminal << " size " << f.width << "," << f.height << "\n"
               << "set output '/dev/fd/" << fd_ << "'\n"
@@ -71,13 +75,19 @@ void set_rendering(bool enabled) { g_rendering = enabled; }
 
 bool render(const fs::path& dir, const Figure& figure) { return render(dir, std::vector<Figure>{figure}); }
 
+namespace {
+
+void write_sources(const fs::path& dir, const Figure& f) {
+  for (const DataFile& d : f.data) write_file_atomically(dir / d.name, d.content);
+  write_file_atomically(dir / (f.name + ".gp"),
+                        "# " + f.name + ": choose a terminal and output, then `load '" + f.name + ".gp'`\n" +
+                            figure_preamble() + f.script);
+}
+
+}  // namespace
+
 bool render(const fs::path& dir, const std::vector<Figure>& figures) {
-  for (const Figure& f : figures) {
-    for (const DataFile& d : f.data) write_file_atomically(dir / d.name, d.content);
-    write_file_atomically(dir / (f.name + ".gp"),
-                          "# " + f.name + ": choose a terminal and output, then `load '" + f.name + ".gp'`\n" +
-                              figure_preamble() + f.script);
-  }
+  for (const Figure& f : figures) write_sources(dir, f);
   if (!g_rendering || !gnuplot_available()) return false;
   // Every figure's PNG and SVG render concurrently, one gnuplot each.
   std::vector<std::unique_ptr<Rendering>> renderings;
@@ -89,6 +99,13 @@ bool render(const fs::path& dir, const std::vector<Figure>& figures) {
   bool all_done = true;
   for (const auto& r : renderings) all_done = r->finish() && all_done;
   return all_done;
+}
+
+bool render_animation(const fs::path& dir, const Figure& animation, int delay) {
+  write_sources(dir, animation);
+  if (!g_rendering || !gnuplot_available()) return false;
+  Rendering gif(dir, animation, "gif animate delay " + std::to_string(delay) + " font 'Sans,11'", ".gif");
+  return gif.finish();
 }
 
 }  // namespace helicoseir::output

@@ -33,5 +33,8 @@ void set_rendering(bool enabled);
 bool render(const std::filesystem::path& dir, const Figure& figure);
 // The same for several figures, all rendered concurrently; true when every one was drawn.
 bool render(const std::filesystem::path& dir, const std::vector<Figure>& figures);
+// Writes the data files and NAME.gp, then NAME.gif: an animated GIF with one frame per plot command of the
+// script, `delay` hundredths of a second apart. Returns false when it was not drawn.
+bool render_animation(const std::filesystem::path& dir, const Figure& animation, int delay);
 
 }  // namespace helicoseir::output
