@@ -253,11 +253,29 @@ CurvePoint curve_at(const std::vector<shooting::ShapeSample>& shape, double s) {
   p.tension = (1.0 - xi) * a.tension + xi * b.tension;
   return p;
 }
+
+// Slopes of length 4 tan(theta / 4) / theta, the handle of the cubic closest to a circular arc of turning
+// angle theta, with theta the turn of the continuum's tangent over each element (a node takes the mean over
+// its elements).
+double arc_slope_magnitude(const std::vector<shooting::ShapeSample>& shape, int node, int elements) {
+  const auto tangent_at = [&](int k) {
+    const CurvePoint p = curve_at(shape, static_cast<double>(k) / elements);
+    return std::array<double, 2>{p.dx, p.dy};
+  };
+  const auto magnitude = [&](int k) {
+    const auto a = tangent_at(k), b = tangent_at(k + 1);
+    const double theta = std::abs(std::atan2(a[0] * b[1] - a[1] * b[0], a[0] * b[0] + a[1] * b[1]));
+    return theta < 1e-4 ? 1.0 + theta * theta / 48.0 : 4.0 * std::tan(theta / 4.0) / theta;
+  };
+  if (node == 0) return magnitude(0);
+  if (node == elements) return magnitude(elements - 1);
+  return 0.5 * (magnitude(node - 1) + magnitude(node));
+}
 }  // namespace
 
 template <int Dim>
 typename CableModel<Dim>::Vector CableModel<Dim>::from_equilibrium(const shooting::Equilibrium& e,
-                                                                   bool prestretch) const {
+                                                                   bool prestretch, Slopes slopes) const {
   const double alpha = parameters_.alpha();
   if (std::abs(e.alpha - alpha) > 1e-9 * std::max(1.0, alpha)) {
     std::ostringstream msg;
@@ -295,8 +313,9 @@ typename CableModel<Dim>::Vector CableModel<Dim>::from_equilibrium(const shootin
       const double shift = (1.0 - xi) * displacement[upper - 1][c] + xi * displacement[upper][c];
       nodal[c] = l * (c == 0 ? p.x : p.y) + shift;
     }
-    nodal[Dim] = stretch * p.dx / norm;
-    nodal[Dim + 1] = stretch * p.dy / norm;
+    const double magnitude = slopes == Slopes::Arc ? stretch * arc_slope_magnitude(e.shape, node, elements_) : stretch;
+    nodal[Dim] = magnitude * p.dx / norm;
+    nodal[Dim + 1] = magnitude * p.dy / norm;
     for (int c = 0; c < kNodeCoordinates; ++c) {
       const int i = node * kNodeCoordinates + c - Dim;
       if (i >= 0) q[i] = nodal[c];

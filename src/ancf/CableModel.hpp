@@ -77,9 +77,14 @@ class CableModel {
   double potential_energy(const Vector& q) const;
 
   // Nodes on the curve of a (dimensionless) shooting equilibrium, unit tangents as slopes; with
-  // `prestretch` the slopes are lengthened so that the Green strain carries the continuum tension.
+  // `prestretch` the slopes are lengthened so that the Green strain carries the continuum tension. With
+  // Slopes::Arc they are lengthened further, by 4 tan(theta / 4) / theta for an element whose tangent turns
+  // by theta (the handle of the cubic closest to a circular arc). Where the shape turns sharply within an
+  // element (high modes at high alpha) that cuts the start's spurious tensions several times (mode 2 at
+  // alpha 20 on 64 elements: from up to 22 to 4.6 mu g l, the true tension is at most 1.4).
   // Throws InputError when the equilibrium's alpha differs from the model's.
-  Vector from_equilibrium(const shooting::Equilibrium& e, bool prestretch = true) const;
+  enum class Slopes { Unit, Arc };
+  Vector from_equilibrium(const shooting::Equilibrium& e, bool prestretch = true, Slopes slopes = Slopes::Unit) const;
   // The straight vertical chain (the trivial equilibrium's shape), pre-stretched by its tension.
   Vector vertical_state() const;
 

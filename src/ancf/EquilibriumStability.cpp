@@ -150,7 +150,24 @@ CableModel<2> model_at(const CableModel<2>& model, double alpha) { return model.
 
 EquilibriumStability analyze_equilibrium(const shooting::Equilibrium& e, const AnalysisOptions& options) {
   const CableModel<2> model = make_model(e.alpha, options);
-  return analyze(model, model.from_equilibrium(e), e.shape, e.mode, e.y_free, options);
+  try {
+    return analyze(model, model.from_equilibrium(e), e.shape, e.mode, e.y_free, options);
+  } catch (const ConvergenceError& plain) {
+    return analyze_from_arc_start(model, e, options, plain);
+  }
+}
+
+EquilibriumStability analyze_from_arc_start(const CableModel<2>& model, const shooting::Equilibrium& e,
+                                            const AnalysisOptions& options, const ConvergenceError& first) {
+  // Eight samples per element put one on every node, so the nodal data are the continuum's own.
+  const shooting::Equilibrium fine = shooting::ShootingSolver().describe(e.tau_free, e.alpha, 8 * model.elements() + 1);
+  try {
+    return analyze(model, model.from_equilibrium(fine, true, CableModel<2>::Slopes::Arc), e.shape, e.mode, e.y_free,
+                   options);
+  } catch (const ConvergenceError& second) {
+    throw ConvergenceError(std::string(first.what()) + " From the arc start (slopes kept on each element's arc): " +
+                           second.what());
+  }
 }
 
 EquilibriumStability analyze_equilibrium(const CableModel<2>& model, const shooting::Equilibrium& e,

@@ -12,6 +12,7 @@
 #include "ancf/CableModel.hpp"
 #include "ancf/ModalStability.hpp"
 #include "ancf/StaticSolver.hpp"
+#include "common/Errors.hpp"
 #include "shooting/ShootingSolver.hpp"
 
 namespace helicoseir::ancf {
@@ -58,6 +59,12 @@ EquilibriumStability analyze_equilibrium(const shooting::Equilibrium& e, const A
 // from a given start (e.g. a sweep's predicted equilibrium): it must have the model's dof.
 EquilibriumStability analyze_equilibrium(const CableModel<2>& model, const shooting::Equilibrium& e,
                                          const AnalysisOptions& options, const Eigen::VectorXd& start);
+// The same from the arc start (the shape re-sampled on every node, slopes kept on the arc of each element,
+// see CableModel::from_equilibrium): the second start when Newton fails from the plain one, which happens
+// where high modes at high alpha turn sharply within an element. Its ConvergenceError says that `first`
+// (the plain start's failure) came before.
+EquilibriumStability analyze_from_arc_start(const CableModel<2>& model, const shooting::Equilibrium& e,
+                                            const AnalysisOptions& options, const ConvergenceError& first);
 // Stability of the vertical state at alpha.
 EquilibriumStability analyze_vertical(double alpha, const AnalysisOptions& options);
 // The same on a given model (make_model(alpha, options) or model_at of one).

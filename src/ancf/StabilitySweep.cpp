@@ -72,7 +72,8 @@ class CorrectionPredictor {
   std::vector<Sample> history_;
 };
 
-// The point from the predicted start, or from the bare seed when Newton fails from there.
+// The point from the predicted start, or from the bare seed when Newton fails from there, or last from the
+// arc start.
 EquilibriumStability analyze_predicted(const CableModel<2>& model, const shooting::Equilibrium& e,
                                        const AnalysisOptions& options, const Eigen::VectorXd& seed,
                                        const CorrectionPredictor& predictor) {
@@ -83,7 +84,11 @@ EquilibriumStability analyze_predicted(const CableModel<2>& model, const shootin
       // the seed alone, with the full EA continuation behind it
     }
   }
-  return analyze_equilibrium(model, e, options, seed);
+  try {
+    return analyze_equilibrium(model, e, options, seed);
+  } catch (const ConvergenceError& plain) {
+    return analyze_from_arc_start(model, e, options, plain);
+  }
 }
 
 void sweep_branch(BranchStability& branch, const SweepOptions& options,

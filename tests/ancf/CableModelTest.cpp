@@ -143,6 +143,28 @@ TEST(CableModel, StartsOnTheShootingCurve) {
   EXPECT_NEAR(stretched.segment<2>(0).squaredNorm(), 1.0 + 2.0 * e.top_tension / p.axial_stiffness, 1e-9);
 }
 
+double max_abs_tension(const CableModel<2>& model, const Eigen::VectorXd& q) {
+  double worst = 0.0;
+  for (const double t : model.quadrature_tensions(q)) worst = std::max(worst, std::abs(t));
+  return worst;
+}
+
+TEST(CableModel, ArcSlopesCutTheSpuriousTensionsOfASharplyTurningStart) {
+  // Mode 2 at alpha = 20 on 64 elements: its tension is at most 1.4 mu g l, but unit slopes on the exact
+  // nodal data give quadrature tensions up to 21.9 (measured); the arc slopes cut that to 4.6.
+  CableParameters p;
+  p.omega = std::sqrt(20.0);
+  const CableModel<2> model(p, 64);
+  const shooting::Equilibrium e = shooting::ShootingSolver().solve(20.0, 2, 8 * 64 + 1);
+  const double unit = max_abs_tension(model, model.from_equilibrium(e));
+  const double arc = max_abs_tension(model, model.from_equilibrium(e, true, CableModel<2>::Slopes::Arc));
+  EXPECT_GT(unit, 10.0);
+  EXPECT_LT(arc, 0.3 * unit);
+  // The positions are the continuum's either way.
+  const auto end = model.free_end_position(model.from_equilibrium(e, true, CableModel<2>::Slopes::Arc));
+  EXPECT_NEAR(end[1], e.y_free, 1e-5);
+}
+
 TEST(CableModel, RejectsBadInput) {
   CableParameters p;
   EXPECT_THROW(CableModel<2>(p, 0), InputError);

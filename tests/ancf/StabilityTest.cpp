@@ -10,6 +10,7 @@
 #include "ancf/StabilitySweep.hpp"
 #include "common/Errors.hpp"
 #include "linear/BesselLinearization.hpp"
+#include "shooting/ShootingSolver.hpp"
 
 namespace helicoseir::ancf {
 namespace {
@@ -173,6 +174,22 @@ TEST(Sweep, EveryPointOfModeNHasNMinusOneUnstableDirections) {
       EXPECT_EQ(branches[i].points[k].modal.eigenvalues, again[i].points[k].modal.eigenvalues);
     }
   }
+}
+
+TEST(Statics, ArcStartRescuesASharplyTurningHighMode) {
+  // Mode 3 at alpha = 200 zig-zags: its slope turns by about 2.5 rad within 0.04 of the length at each
+  // turning point, i.e. within ~3 of 64 elements. From unit slopes Newton fails even with the EA
+  // continuation; from the arc start it converges to the right equilibrium.
+  const AnalysisOptions options = options_with(64);
+  const shooting::Equilibrium e = shooting::ShootingSolver().solve(200.0, 3);
+  const CableModel<2> model = make_model(200.0, options);
+  EXPECT_THROW(analyze_equilibrium(model, e, options, model.from_equilibrium(e)), ConvergenceError);
+  const EquilibriumStability r = analyze_equilibrium(e, options);
+  EXPECT_EQ(r.modal.unstable_count, 2);
+  EXPECT_TRUE(r.modal.counts_agree());
+  EXPECT_EQ(r.interior_sign_changes, 2);
+  EXPECT_NEAR(r.y_free, e.y_free, 2e-4 * e.y_free);  // measured 1e-4 (64 elements), 3e-6 (512)
+  EXPECT_TRUE(r.warnings.empty());
 }
 
 TEST(Analysis, RejectsBadOptions) {
