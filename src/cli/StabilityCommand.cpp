@@ -105,7 +105,7 @@ int run_point(const StabilityOptions& o) {
   // Locking of the default element is a numerical failure; with --pointwise-strain it is what was asked for.
   if (!o.pointwise_strain && flags(r).find("locking") != std::string::npos) {
     throw ConvergenceError("the ANCF equilibrium at alpha = " + format_number(alpha, 6) + ", mode " +
-                           std::to_string(*o.mode) + " with " + std::to_string(o.elements) +
+                           std::to_string(*o.mode) + " with " + std::to_string(analysis.elements) +
                            " elements is not trustworthy: " + r.warnings.front());
   }
   for (const auto& w : r.warnings) std::cerr << "helicoseir: warning: " << w << '\n';
@@ -375,9 +375,14 @@ int run_sweep(const StabilityOptions& o) {
 
 }  // namespace
 
+int default_elements(double alpha) { return alpha > 100.0 ? 256 : 64; }
+
 ancf::AnalysisOptions analysis_options(const StabilityOptions& o) {
   ancf::AnalysisOptions a;
-  a.elements = o.elements;
+  const double largest_alpha = o.mode      ? o.input.resolved_alpha()
+                               : o.omega_max ? o.input.alpha_from_si("--omega-max", *o.omega_max)
+                                             : o.alpha_max;
+  a.elements = o.elements ? *o.elements : default_elements(largest_alpha);
   const double force = o.density ? *o.density * o.input.scales.gravity * o.input.scales.length : 1.0;
   a.axial_stiffness = o.ea / force;
   a.bending_stiffness = o.ei / (force * o.input.scales.length * o.input.scales.length);
@@ -426,7 +431,7 @@ void register_stability(CLI::App& app, Action& action) {
   alpha_max->excludes(omega_max);
   auto* points = cmd->add_option("--points", o->points, "sweep: points per branch, 1 to 10000 (default 50)")
                      ->check(integer_in(1, 10000));
-  cmd->add_option("--elements", o->elements, "ANCF elements, 1 to 100000 (default 64)")->check(integer_in(1, 100000));
+  cmd->add_option("--elements", o->elements, "ANCF elements, 1 to 100000 (default 64; 256 above alpha = 100, where high modes turn sharply)")->check(integer_in(1, 100000));
   cmd->add_option("--ea", o->ea, "axial stiffness EA/(mu g l), default 1e6; EA in N with --density")->check(kPositive);
   cmd->add_option("--ei", o->ei, "bending stiffness EI/(mu g l^3), default 0; EI in N m^2 with --density")
       ->check(number_at_least(0.0, ">= 0"));

@@ -19,7 +19,7 @@ struct StabilityOptions {
   double alpha_max = 50.0;
   std::optional<double> omega_max;   // sweep: alpha_max in rad/s, with the scales of `input`
   int points = 50;
-  int elements = 64;
+  std::optional<int> elements;       // default: default_elements(the largest alpha asked for)
   double ea = 1e6;                   // EA / (mu g l), or EA in N with --density
   double ei = 0.0;                   // EI / (mu g l^3), or EI in N m^2 with --density
   std::optional<double> density;     // mu in kg/m: makes --ea and --ei SI
@@ -32,6 +32,9 @@ struct StabilityOptions {
 
 // Validates, computes, prints or writes; returns the exit code.
 int run_stability(const StabilityOptions& options);
+
+// 64, or 256 above alpha = 100, where high modes turn too sharply for 64 elements (see README, statics).
+int default_elements(double alpha);
 
 // The analysis options (dimensionless) that the command line options describe.
 ancf::AnalysisOptions analysis_options(const StabilityOptions& options);

@@ -130,6 +130,10 @@ check "critical help units" 0 "m/s\^2" -- critical --help
 check "solve help units" 0 "rad/s" -- solve --help
 check "diagram help units" 0 "omega in rad/s" -- diagram --help
 check "stability help units" 0 "kg/m" -- stability --help
+# The default mesh follows alpha: 64 elements up to 100, 256 above (high modes turn sharply there).
+check "stability default mesh" 0 '"elements": 64,' -- stability --mode 3 --alpha 100 --json
+check "stability fine mesh above 100" 0 '"elements": 256,' -- stability --mode 4 --alpha 170 --json
+check "stability mesh as given" 0 '"elements": 32,' -- stability --mode 2 --alpha 170 --elements 32 --json
 check "compare help format" 0 "source,mode,alpha,quantity,value" -- compare --help
 
 # An unwritable --out fails before any work (these jobs take about 1 s and 6 s) and creates nothing.
