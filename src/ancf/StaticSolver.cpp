@@ -87,6 +87,56 @@ CableModel<Dim> with_axial_stiffness(const CableModel<Dim>& model, double ea) {
   return CableModel<Dim>(p, model.elements(), model.discretization());
 }
 
+// Continuation in EA with step control, from `start` into `solution` (its counters accumulate). A soft cable
+// turns the start's strain mismatch into small forces, so Newton converges there; each stiffer stage starts
+// from the two-term extrapolation q(EA) = q_inf + c / EA through the last two solutions, exact to first
+// order in the strain. The EA factor per stage is 10; a failed stage is retried with the square root of
+// its factor (down to 1.1), which grows back after each success, and a failed first stage starts 10x softer
+// (twice at most). Returns the last stage's outcome (converged at the target EA, or why it stopped) and
+// sets failed_ea to that stage's EA.
+template <int Dim>
+NewtonOutcome continue_in_ea(const CableModel<Dim>& model, const Eigen::VectorXd& start, const StaticOptions& options,
+                             StaticSolution& solution, double& failed_ea) {
+  const double target = model.parameters().axial_stiffness;
+  double ea = std::min(target, force_scale(model.parameters()) / options.initial_strain);
+  double factor = 10.0;
+  int softenings = 0;
+  std::vector<std::pair<double, Eigen::VectorXd>> solved;
+  NewtonOutcome last;
+  for (int stage = 0; stage < options.max_ea_stages; ++stage) {
+    Eigen::VectorXd q = solved.empty() ? start : solved.back().second;
+    if (solved.size() >= 2) {
+      const auto& [ea1, q1] = solved[solved.size() - 2];
+      const auto& [ea2, q2] = solved.back();
+      q = q2 + (q2 - q1) * ((1.0 / ea - 1.0 / ea2) / (1.0 / ea2 - 1.0 / ea1));
+    }
+    last = newton(with_axial_stiffness(model, ea), q, options);
+    solution.iterations += last.iterations;
+    solution.residual = last.residual;
+    ++solution.ea_stages;
+    failed_ea = ea;
+    if (last.converged && ea == target) {
+      solution.q = std::move(q);
+      return last;
+    }
+    if (last.converged) {
+      solved.emplace_back(ea, std::move(q));
+      factor = std::min(10.0, factor * factor);
+      ea = std::min(target, ea * factor);
+    } else if (solved.empty()) {
+      if (++softenings > 2) break;
+      ea /= 10.0;
+    } else {
+      factor = std::sqrt(factor);
+      if (factor < 1.1) break;
+      ea = std::min(target, solved.back().first * factor);
+    }
+  }
+  last.converged = false;
+  if (last.failure.empty()) last.failure = "the stage limit was reached";
+  return last;
+}
+
 }  // namespace
 
 template <int Dim>
@@ -105,40 +155,17 @@ StaticSolution solve_static(const CableModel<Dim>& model, const Eigen::VectorXd&
   solution.residual = direct.residual;
   if (direct.converged) return solution;
 
-  // Continuation in EA. A soft cable turns the start's small strain mismatch into small forces, so Newton
-  // converges there; each stiffer stage starts from the two-term extrapolation q(EA) = q_inf + c / EA
-  // through the last two solutions, which is exact to first order in the strain.
-  const double target = model.parameters().axial_stiffness;
-  const double softest = force_scale(model.parameters()) / options.initial_strain;
-  const int stages = std::max(0, static_cast<int>(std::ceil(std::log10(target / softest))));
-  std::vector<std::pair<double, Eigen::VectorXd>> solved;
-  Eigen::VectorXd q = start;
-  for (int stage = stages; stage >= 0; --stage) {
-    const double ea = target * std::pow(10.0, -static_cast<double>(stage));
-    if (solved.size() >= 2) {
-      const auto& [ea1, q1] = solved[solved.size() - 2];
-      const auto& [ea2, q2] = solved.back();
-      q = q2 + (q2 - q1) * ((1.0 / ea - 1.0 / ea2) / (1.0 / ea2 - 1.0 / ea1));
-    }
-    const CableModel<Dim> softer = with_axial_stiffness(model, ea);
-    const NewtonOutcome o = newton(softer, q, options);
-    solution.iterations += o.iterations;
-    solution.residual = o.residual;
-    ++solution.ea_stages;
-    if (!o.converged) {
-      std::ostringstream msg;
-      msg << "static equilibrium of the ANCF cable (" << model.elements() << " elements, EA = " << target
-          << ") did not converge: directly " << direct.failure << " (relative residual " << direct.residual
-          << " after " << direct.iterations << " Newton iterations); the EA continuation then failed at EA = "
-          << ea << " (stage " << (stages - stage + 1) << " of " << stages + 1 << ", " << o.failure
-          << ", relative residual " << o.residual << " after " << o.iterations
-          << " iterations). Try more elements, a smaller --ea, or check that the mode exists at this alpha.";
-      throw ConvergenceError(msg.str());
-    }
-    solved.emplace_back(ea, q);
-  }
-  solution.q = std::move(q);
-  return solution;
+  double failed_ea = 0.0;
+  const NewtonOutcome o = continue_in_ea(model, start, options, solution, failed_ea);
+  if (o.converged) return solution;
+  std::ostringstream msg;
+  msg << "static equilibrium of the ANCF cable (" << model.elements() << " elements, EA = "
+      << model.parameters().axial_stiffness << ") did not converge: directly " << direct.failure
+      << " (relative residual " << direct.residual << " after " << direct.iterations
+      << " Newton iterations); the EA continuation then failed at EA = " << failed_ea << " (after "
+      << solution.ea_stages << " stages, " << o.failure << ", relative residual " << o.residual << " after "
+      << o.iterations << " iterations). Try more elements, a smaller --ea, or check that the mode exists at this alpha.";
+  throw ConvergenceError(msg.str());
 }
 
 template StaticSolution solve_static<2>(const CableModel<2>&, const Eigen::VectorXd&, const StaticOptions&);

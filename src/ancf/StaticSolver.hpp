@@ -2,7 +2,8 @@
 // Relative equilibrium of the discrete cable: static_residual(q) = 0 by Newton's method with a
 // backtracking line search on the residual norm (the equilibria of interest are saddles of the
 // potential, so the energy is no merit function). When Newton stalls at the target EA it restarts from a
-// softer cable and raises EA tenfold per stage, each stage starting from an extrapolation in 1/EA.
+// softer cable and raises EA up to tenfold per stage, each stage starting from an extrapolation in 1/EA; a
+// stage that fails is retried with a smaller factor, a first stage that fails with a softer cable.
 #include "ancf/CableModel.hpp"
 
 namespace helicoseir::ancf {
@@ -13,7 +14,8 @@ struct StaticOptions {
   int max_iterations = 60;          // Newton iterations per continuation stage
   int direct_iterations = 15;       // before Newton at the target EA gives way to the continuation
   double initial_strain = 1e-2;     // the continuation starts where mu l (g + omega^2 l) / EA is this,
-                                    // and multiplies EA by 10 per stage
+                                    // and multiplies EA by up to 10 per stage
+  int max_ea_stages = 40;           // continuation stages, failed ones included
 };
 
 struct StaticSolution {

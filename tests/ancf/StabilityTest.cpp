@@ -8,6 +8,7 @@
 #include "ancf/EquilibriumStability.hpp"
 #include "ancf/ModalStability.hpp"
 #include "ancf/StabilitySweep.hpp"
+#include "ancf/StaticSolver.hpp"
 #include "common/Errors.hpp"
 #include "linear/BesselLinearization.hpp"
 #include "shooting/ShootingSolver.hpp"
@@ -149,13 +150,13 @@ TEST(Locking, PointwiseGreenStrainLocksAndIsFlagged) {
   EXPECT_EQ(good.modal.unstable_count, 1);
 }
 
-// Issue 4's count on the default mesh, through the sweep's predicted Newton starts: mode n has n - 1
-// unstable directions at every point to alpha = 100, confirmed by the LDL^T inertia, with no warnings; and
-// the sweep is deterministic.
+// Issue 4's count on 64 elements, through the sweep's predicted Newton starts: mode n has n - 1 unstable
+// directions at every point to alpha = 200 (the diagram's range, where modes 3-5 zig-zag), confirmed by the
+// LDL^T inertia, with no warnings; and the sweep is deterministic.
 TEST(Sweep, EveryPointOfModeNHasNMinusOneUnstableDirections) {
   SweepOptions sweep;
   sweep.modes = {1, 2, 3, 4, 5};
-  sweep.alpha_max = 100.0;
+  sweep.alpha_max = 200.0;
   sweep.points = 25;
   const std::vector<BranchStability> branches = sweep_stability(sweep);
   ASSERT_EQ(branches.size(), 5u);
@@ -177,19 +178,37 @@ TEST(Sweep, EveryPointOfModeNHasNMinusOneUnstableDirections) {
 }
 
 TEST(Statics, ArcStartRescuesASharplyTurningHighMode) {
-  // Mode 3 at alpha = 200 zig-zags: its slope turns by about 2.5 rad within 0.04 of the length at each
+  // Mode 3 at alpha = 180 zig-zags: its slope turns by about 2.5 rad within 0.04 of the length at each
   // turning point, i.e. within ~3 of 64 elements. From unit slopes Newton fails even with the EA
   // continuation; from the arc start it converges to the right equilibrium.
   const AnalysisOptions options = options_with(64);
-  const shooting::Equilibrium e = shooting::ShootingSolver().solve(200.0, 3);
-  const CableModel<2> model = make_model(200.0, options);
+  const shooting::Equilibrium e = shooting::ShootingSolver().solve(180.0, 3);
+  const CableModel<2> model = make_model(180.0, options);
   EXPECT_THROW(analyze_equilibrium(model, e, options, model.from_equilibrium(e)), ConvergenceError);
   const EquilibriumStability r = analyze_equilibrium(e, options);
   EXPECT_EQ(r.modal.unstable_count, 2);
   EXPECT_TRUE(r.modal.counts_agree());
   EXPECT_EQ(r.interior_sign_changes, 2);
-  EXPECT_NEAR(r.y_free, e.y_free, 2e-4 * e.y_free);  // measured 1e-4 (64 elements), 3e-6 (512)
+  EXPECT_NEAR(r.y_free, e.y_free, 2e-4 * e.y_free);
   EXPECT_TRUE(r.warnings.empty());
+}
+
+TEST(Statics, SteppedEaContinuationReachesWhatDirectNewtonCannot) {
+  // Mode 4 at alpha = 150 on 64 elements: Newton from the shooting shape stalls at the target EA; the EA
+  // continuation, retrying failed stages with smaller factors, converges to a residual below tolerance.
+  const AnalysisOptions options = options_with(64);
+  const shooting::Equilibrium e = shooting::ShootingSolver().solve(150.0, 4);
+  const CableModel<2> model = make_model(150.0, options);
+  StaticOptions direct_only = options.statics;
+  direct_only.max_ea_stages = 0;
+  EXPECT_THROW(solve_static(model, model.from_equilibrium(e), direct_only), ConvergenceError);
+  const StaticSolution s = solve_static(model, model.from_equilibrium(e), options.statics);
+  EXPECT_GT(s.ea_stages, 1);
+  EXPECT_LE(s.residual, options.statics.tolerance);
+  const EquilibriumStability r = analyze_equilibrium(model, e, options, s.q);
+  EXPECT_EQ(r.modal.unstable_count, 3);
+  EXPECT_EQ(r.interior_sign_changes, 3);
+  EXPECT_NEAR(r.y_free, e.y_free, 1e-3 * e.y_free);
 }
 
 TEST(Analysis, RejectsBadOptions) {

@@ -146,7 +146,7 @@ check "diagram out is a file" 2 "is not a folder that can be created" -- diagram
 expect "unwritable out creates nothing" test ! -e /proc/x
 
 # Numerical failure: exit 3 with a diagnosis and what to try.
-check "stability not converged" 3 "did not converge.*residual.*Try more elements" -- stability --mode 3 --alpha 40.8 --elements 2
+check "stability not converged" 3 "did not converge.*residual.*Try more elements" -- stability --mode 5 --alpha 200 --elements 8
 
 # SI and dimensionless input give the same results (l = g = 1 makes alpha = omega^2 exact).
 "$bin" diagram --modes 1-2 --alpha-max 16 --at 9 --out "$work/da" --quiet >/dev/null 2>&1
