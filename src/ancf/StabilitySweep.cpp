@@ -96,6 +96,7 @@ void sweep_branch(BranchStability& branch, const SweepOptions& options,
   const shooting::ShootingSolver solver;
   const CableModel<2> reference = make_model(branch.alpha_start, options.analysis);
   shooting::Equilibrium previous;
+  bool has_previous = false;
   CorrectionPredictor predictor;
   for (int i = 1; i <= options.points; ++i) {
     const double alpha = alpha_at(branch, options.alpha_max, i, options.points);
@@ -105,17 +106,22 @@ void sweep_branch(BranchStability& branch, const SweepOptions& options,
       msg << "stability: mode " << branch.mode << ", alpha " << alpha << " (" << i << "/" << options.points << ")";
       progress(msg.str());
     }
-    if (branch.mode == 0) {
-      branch.points.push_back(analyze_vertical(model, options.analysis));
-      continue;
+    try {
+      if (branch.mode == 0) {
+        branch.points.push_back(analyze_vertical(model, options.analysis));
+        continue;
+      }
+      const auto t0 = std::chrono::steady_clock::now();
+      const shooting::Equilibrium e = shoot(solver, alpha, branch.mode, has_previous ? &previous : nullptr);
+      branch.shooting_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const Eigen::VectorXd seed = model.from_equilibrium(e);
+      branch.points.push_back(analyze_predicted(model, e, options.analysis, seed, predictor));
+      predictor.add(e.y_free, branch.points.back().q - seed);
+      previous = e;
+      has_previous = true;
+    } catch (const ConvergenceError& failure) {
+      branch.failures.push_back({alpha, failure.what()});
     }
-    const auto t0 = std::chrono::steady_clock::now();
-    const shooting::Equilibrium e = shoot(solver, alpha, branch.mode, i > 1 ? &previous : nullptr);
-    branch.shooting_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const Eigen::VectorXd seed = model.from_equilibrium(e);
-    branch.points.push_back(analyze_predicted(model, e, options.analysis, seed, predictor));
-    predictor.add(e.y_free, branch.points.back().q - seed);
-    previous = e;
   }
 }
 

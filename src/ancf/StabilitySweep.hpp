@@ -19,13 +19,22 @@ struct SweepOptions {
   void validate() const;             // InputError for an empty or out-of-range selection
 };
 
+// A sweep point whose shooting or statics did not converge (typically just above a branch point, where the
+// discrete equilibrium's amplitude is small and Newton's region of convergence with it).
+struct SweepFailure {
+  double alpha;
+  std::string reason;                // the ConvergenceError's message
+};
+
 struct BranchStability {
   int mode = 0;
   double alpha_start = 0.0;          // alpha_n (0 for the vertical state): the branch exists above it
-  std::vector<EquilibriumStability> points;  // empty when alpha_start >= alpha_max
+  std::vector<EquilibriumStability> points;  // the converged points; none when alpha_start >= alpha_max
+  std::vector<SweepFailure> failures;        // the others
   double shooting_seconds = 0.0;
 };
 
+// A point that does not converge is recorded in its branch's failures and the sweep goes on.
 // `progress` receives a short message per point (may be empty).
 std::vector<BranchStability> sweep_stability(const SweepOptions& options,
                                              const std::function<void(const std::string&)>& progress = {});

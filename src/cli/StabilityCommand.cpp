@@ -318,8 +318,12 @@ std::string report(const std::vector<ancf::BranchStability>& branches,
   for (const auto& b : branches) {
     s << "### " << (b.mode == 0 ? std::string("Vertical state") : "Mode " + std::to_string(b.mode)) << "\n\n";
     if (b.points.empty()) {
-      s << "Exists only above alpha_" << b.mode << " = " << format_number(b.alpha_start, 6)
-        << ", beyond the sweep.\n\n";
+      if (b.failures.empty()) {
+        s << "Exists only above alpha_" << b.mode << " = " << format_number(b.alpha_start, 6)
+          << ", beyond the sweep.\n\n";
+      } else {
+        s << "No point converged (see Checks).\n\n";
+      }
       continue;
     }
     if (b.mode == 0) {
@@ -353,7 +357,35 @@ std::string report(const std::vector<ancf::BranchStability>& branches,
   }
   s << "## Checks\n\n" << flagged << " sweep point(s) carry warnings (locking, count or shape mismatch); see the "
     << "flags column of stability.csv.\n";
+  std::ostringstream failed;
+  for (const auto& b : branches) {
+    for (const auto& f : b.failures) {
+      failed << "| " << b.mode << " | " << format_number(f.alpha, 6) << " | " << f.reason << " |\n";
+    }
+  }
+  if (!failed.str().empty()) {
+    s << "\nThese sweep points did not converge and are not in stability.csv:\n\n| mode | alpha | reason |\n"
+         "|---|---|---|\n"
+      << failed.str();
+  }
   return s.str();
+}
+
+// Empty when every sweep point converged; else which did not, for the error that ends the command.
+std::string failure_summary(const std::vector<ancf::BranchStability>& branches, const std::string& dir) {
+  std::size_t total = 0, failed = 0;
+  std::ostringstream where;
+  for (const auto& b : branches) {
+    total += b.points.size() + b.failures.size();
+    if (b.failures.empty()) continue;
+    failed += b.failures.size();
+    where << (where.str().empty() ? "" : "; ") << "mode " << b.mode << " at alpha";
+    for (const auto& f : b.failures) where << ' ' << format_number(f.alpha, 6);
+  }
+  if (failed == 0) return "";
+  return "stability: " + std::to_string(failed) + " of " + std::to_string(total) +
+         " sweep points did not converge (" + where.str() + "); the others are in " + dir +
+         "/stability.csv, the reasons in " + dir + "/report.md; more --elements or other --points may help";
 }
 
 int run_sweep(const StabilityOptions& o) {
@@ -370,6 +402,8 @@ int run_sweep(const StabilityOptions& o) {
   const auto branches = ancf::sweep_stability(sweep, [&](const std::string& m) { progress.update(m); });
   progress.finish();
   write_stability_outputs(o.out, branches, o);
+  const std::string failed = failure_summary(branches, o.out);
+  if (!failed.empty()) throw ConvergenceError(failed);
   return 0;
 }
 

@@ -177,6 +177,26 @@ TEST(Sweep, EveryPointOfModeNHasNMinusOneUnstableDirections) {
   }
 }
 
+TEST(Sweep, APointThatDoesNotConvergeIsRecordedAndTheSweepGoesOn) {
+  // One Newton iteration and no EA continuation cannot reach any mode-2 equilibrium from its seed.
+  SweepOptions sweep;
+  sweep.modes = {2, 1};
+  sweep.alpha_max = 20.0;
+  sweep.points = 3;
+  sweep.analysis.statics.direct_iterations = 1;
+  sweep.analysis.statics.max_ea_stages = 0;
+  const std::vector<BranchStability> branches = sweep_stability(sweep);
+  ASSERT_EQ(branches.size(), 2u);
+  EXPECT_TRUE(branches[0].points.empty());
+  ASSERT_EQ(branches[0].failures.size(), 3u);
+  for (const SweepFailure& f : branches[0].failures) {
+    EXPECT_GT(f.alpha, linear::critical_alpha(2));
+    EXPECT_NE(f.reason.find("did not converge"), std::string::npos) << f.reason;
+  }
+  // The next branch is swept all the same.
+  EXPECT_EQ(branches[1].points.size() + branches[1].failures.size(), 3u);
+}
+
 TEST(Statics, ArcStartRescuesASharplyTurningHighMode) {
   // Mode 3 at alpha = 180 zig-zags: its slope turns by about 2.5 rad within 0.04 of the length at each
   // turning point, i.e. within ~3 of 64 elements. From unit slopes Newton fails even with the EA
