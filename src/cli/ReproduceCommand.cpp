@@ -126,12 +126,12 @@ std::string diagram_section(const fs::path& out, bool quiet) {
 std::string stability_section(const fs::path& out, bool quiet) {
   StabilityOptions s;
   s.modes = "1-5";
-  s.alpha_max = 50.0;
+  s.alpha_max = kDiagramAlphaMax;
   s.out = (out / "stability").string();
   s.quiet = quiet;
   const StdoutSilencer silence;
   run_stage("stability", run_stability(s));
-  return "## Modal stability (ANCF, 64 elements)\n\nEvery branch to alpha = 50 and the paper's cases: number of "
+  return "## Modal stability (ANCF, 64 elements)\n\nEvery branch to alpha = 60 (as the diagram) and the paper's cases: number of "
          "unstable directions, eigenvalues, unstable eigenvectors ([report](stability/report.md), "
          "[stability.csv](stability/stability.csv)). Stable parts solid, unstable dashed.\n\n"
          "![stability diagram](stability/diagram_stability.png)\n\n![eigenvalues](stability/eigenvalues.png)\n\n"
