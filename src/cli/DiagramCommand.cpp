@@ -70,7 +70,7 @@ std::string summary(const BifurcationDiagram& d, double seconds, const std::stri
   std::ostringstream s;
   s.precision(3);
   s << "diagram: " << d.branches.size() << " branches (vertical state and " << d.branches.size() - 1
-    << " modes), " << d.point_count() << " points, " << count[SpecialType::BranchPoint] << " BP, "
+    << (d.branches.size() == 2 ? " mode), " : " modes), ") << d.point_count() << " points, " << count[SpecialType::BranchPoint] << " BP, "
     << count[SpecialType::Fold] << " LP, " << count[SpecialType::Label] << " UZ in " << seconds << " s; wrote "
     << out << "/{branches.csv,special_points.csv" << (drawn ? ",diagram.png,diagram.svg" : ",diagram.gp")
     << (shapes ? (drawn ? ",shapes.png,shapes.svg" : ",shapes.csv,shapes.gp") : "") << "}\n";
