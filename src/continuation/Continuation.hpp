@@ -1,8 +1,9 @@
 #pragma once
 // Pseudo-arclength continuation of the solution curves of F(u, lambda) = 0, u in R^n, lambda scalar.
 //
-// A branch is traced point by point: the unit tangent t of the curve in (u, lambda) predicts the next point
-// at arclength s, and Newton corrects it on the hyperplane t . (x - x_predicted) = 0 (the bordered system
+// A branch is traced point by point: the next point lies on the hyperplane t . (x - x_last) = s, t the unit
+// tangent of the curve in (u, lambda) at the last point; the cubic through the last two points (the tangent
+// line at the first) predicts it there, and Newton corrects it on that hyperplane (the bordered system
 // [F_u F_lambda; t^T]), which stays regular at folds where F_u alone is singular. The step adapts: it grows
 // after fast Newton convergence and halves after a failure; each point records the step that reached it.
 //
