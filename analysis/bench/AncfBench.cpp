@@ -22,28 +22,19 @@ const AncfCase& ancf_case() {
   return c;
 }
 
-double residual_seconds() {
-  static const double s = seconds_per_call([] { return ancf_case().model.static_residual(ancf_case().start)(0); });
-  return s;
-}
+double one_residual() { return ancf_case().model.static_residual(ancf_case().start)(0); }
 
-double assembly_seconds() {
+double one_assembly() {
   static Eigen::SparseMatrix<double> k = ancf_case().stiffness;
-  static const double s = seconds_per_call([] {
-    ancf_case().model.tangent_stiffness(ancf_case().start, k);
-    return k.coeff(0, 0);
-  });
-  return s;
+  ancf_case().model.tangent_stiffness(ancf_case().start, k);
+  return k.coeff(0, 0);
 }
 
-double inertia_seconds() {
-  static const double s = seconds_per_call([] { return ancf::negative_inertia(ancf_case().stiffness); });
-  return s;
-}
+double one_inertia_count() { return ancf::negative_inertia(ancf_case().stiffness); }
 
 void BM_AncfAssembly(benchmark::State& state) {
   Eigen::SparseMatrix<double> k = ancf_case().stiffness;
-  run_against_baseline(state, "residuals", residual_seconds(), [&] {
+  run_against_baseline(state, "residuals", one_residual, [&] {
     ancf_case().model.tangent_stiffness(ancf_case().start, k);
     return k.coeff(0, 0);
   });
@@ -51,7 +42,7 @@ void BM_AncfAssembly(benchmark::State& state) {
 BENCHMARK(BM_AncfAssembly);
 
 void BM_AncfStatic(benchmark::State& state) {
-  run_against_baseline(state, "assemblies", assembly_seconds(), [] {
+  run_against_baseline(state, "assemblies", one_assembly, [] {
     return ancf::solve_static(ancf_case().model, ancf_case().start, ancf_case().options.statics).iterations;
   });
 }
@@ -59,7 +50,7 @@ BENCHMARK(BM_AncfStatic);
 
 void BM_AncfEigen(benchmark::State& state) {
   const double lower_bound = -kAlpha - 1.0;  // -omega^2 - g/l, below every eigenvalue of the tensioned cable
-  run_against_baseline(state, "inertias", inertia_seconds(), [&] {
+  run_against_baseline(state, "inertias", one_inertia_count, [&] {
     return ancf::modal_analysis(ancf_case().stiffness, ancf_case().model.mass(), lower_bound,
                                 ancf_case().options.stability).unstable_count;
   });
@@ -68,7 +59,7 @@ BENCHMARK(BM_AncfEigen);
 
 // Shooting seed, statics and eigen-solve of one point, as a stability sweep does it at every alpha.
 void BM_StabilityPoint(benchmark::State& state) {
-  run_against_baseline(state, "shots", shot_seconds(), [] {
+  run_against_baseline(state, "shots", one_shot, [] {
     return ancf::analyze_equilibrium(third_form(), ancf_case().options).modal.unstable_count;
   });
 }
@@ -84,7 +75,7 @@ void BM_StabilitySweep(benchmark::State& state) {
   sweep.points = 50;
   double shooting = 0.0, statics = 0.0, eigen = 0.0;
   long points = 0;
-  run_against_baseline(state, "assemblies", assembly_seconds(), [&] {
+  run_against_baseline(state, "assemblies", one_assembly, [&] {
     const std::vector<ancf::BranchStability> branches = ancf::sweep_stability(sweep);
     for (const auto& b : branches) {
       shooting += b.shooting_seconds;

@@ -22,7 +22,7 @@ double continuation_step() {
 }
 
 void BM_ContinuationStep(benchmark::State& state) {
-  run_against_baseline(state, "shots", shot_seconds(), continuation_step);
+  run_against_baseline(state, "shots", one_shot, continuation_step);
 }
 BENCHMARK(BM_ContinuationStep);
 
@@ -31,7 +31,7 @@ void BM_Diagram(benchmark::State& state) {
   continuation::DiagramSettings settings;
   settings.labels = {2, 5, 10, 14.7, 20, 40.8, 50, 100, 200};
   settings.shape_samples = 2;
-  run_against_baseline(state, "shots", shot_seconds(),
+  run_against_baseline(state, "shots", one_shot,
                        [&] { return continuation::compute_diagram(settings).point_count(); });
 }
 BENCHMARK(BM_Diagram)->Unit(benchmark::kMillisecond);

@@ -12,15 +12,13 @@ void BM_PaperSimulation(benchmark::State& state) {
   dynamics::ChainSimulationOptions options = dynamics::paper_case(mode);
   options.duration = 3.0;
   const ancf::CableModel<2> model(options.cable, options.elements);
-  const double equilibrium_seconds = seconds_per_call([&] { return dynamics::discrete_equilibrium(model, mode)(0); });
   dynamics::IntegrationStats stats;
-  const double start = cpu_seconds();
-  run_against_baseline(state, "equilibria", equilibrium_seconds, [&] {
+  const auto equilibrium = [&] { return dynamics::discrete_equilibrium(model, mode)(0); };
+  const double per_run = run_against_baseline(state, "equilibria", equilibrium, [&] {
     const dynamics::ChainSimulation run = dynamics::simulate_chain(options);
     stats = run.stats;
     return run.final_mode;
   });
-  const double per_run = (cpu_seconds() - start) / static_cast<double>(state.iterations());
   state.counters["steps"] = static_cast<double>(stats.steps);
   state.counters["newton_iterations"] = static_cast<double>(stats.newton_iterations);
   state.counters["real_time_factor"] = options.duration / per_run;

@@ -22,9 +22,4 @@ inline const shooting::Equilibrium& third_form() {
 
 inline double one_shot() { return solver().shoot(third_form().tau_free, kAlpha).residual; }
 
-inline double shot_seconds() {
-  static const double seconds = seconds_per_call(one_shot);
-  return seconds;
-}
-
 }  // namespace helicoseir::bench
