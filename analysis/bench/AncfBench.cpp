@@ -66,8 +66,8 @@ void BM_StabilityPoint(benchmark::State& state) {
 BENCHMARK(BM_StabilityPoint)->Unit(benchmark::kMillisecond);
 
 // What `helicoseir stability --modes 1-5 --alpha-max A --points 50` computes (the vertical state included;
-// mode 5 exists only above alpha_5 = 55.4). The split counters are the sweep's own wall-clock timings per
-// point, in ms; "assemblies" is the whole sweep's CPU time in units of one tangent assembly.
+// mode 5 exists only above alpha_5 = 55.73). The split counters are the sweep's own wall-clock timings per
+// point (all points, the vertical state's included), in ms; "assemblies" is the whole sweep's CPU time in units of one tangent assembly.
 void BM_StabilitySweep(benchmark::State& state) {
   ancf::SweepOptions sweep;
   sweep.modes = {0, 1, 2, 3, 4, 5};

@@ -7,7 +7,7 @@ namespace {
 void BM_Shoot(benchmark::State& state) { run_against_baseline(state, "shots", one_shot, one_shot); }
 BENCHMARK(BM_Shoot);
 
-// From scratch: the bracketing scan over the free-end radius, then Newton.
+// From scratch: bisection on the node count over the free-end radius, then safeguarded Newton.
 void BM_Solve(benchmark::State& state) {
   run_against_baseline(state, "shots", one_shot, [] { return solver().solve(kAlpha, kMode, 2).tau_free; });
 }

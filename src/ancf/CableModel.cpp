@@ -38,14 +38,14 @@ void CableParameters::validate() const {
 }
 
 namespace {
-// Validates before any member is built from the input.
-double checked_element_length(const CableParameters& p, int elements) {
+// Validates before any member is built from the input (elements_ is the first member that depends on it).
+int checked_elements(const CableParameters& p, int elements) {
   p.validate();
   if (elements < 1 || elements > kMaxElements) {
     throw InputError("elements = " + std::to_string(elements) + " is out of range: use 1 to " +
                      std::to_string(kMaxElements));
   }
-  return p.length / elements;
+  return elements;
 }
 }  // namespace
 
@@ -53,21 +53,16 @@ template <int Dim>
 CableModel<Dim>::CableModel(const CableParameters& p, int elements, Discretization d)
     : parameters_(p),
       discretization_(d),
-      elements_(elements),
-      dof_((elements + 1) * kNodeCoordinates - Dim),
-      element_length_(checked_element_length(p, elements)),
+      elements_(checked_elements(p, elements)),
+      dof_((elements_ + 1) * kNodeCoordinates - Dim),
+      element_length_(p.length / elements_),
       axial_(p.axial_stiffness, element_length_, d) {
-  radial_mask_ = Vector::Zero(dof_);
   gravity_load_ = Vector::Zero(dof_);
   const Eigen::Vector4d load = hermite_load(p.density * p.gravity, element_length_);
   for (int j = 0; j < elements_; ++j) {
     for (int k = 0; k < 4; ++k) {
-      for (int c = 0; c < Dim; ++c) {
-        const int i = free_index(j, k * Dim + c);
-        if (i < 0) continue;
-        if (c > 0) radial_mask_[i] = 1.0;
-        if (c == 0) gravity_load_[i] += load[k];
-      }
+      const int i = free_index(j, k * Dim);  // the axial (x, along g) component of block k
+      if (i >= 0) gravity_load_[i] += load[k];
     }
   }
   build_mass();

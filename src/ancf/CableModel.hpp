@@ -116,7 +116,6 @@ class CableModel {
   AxialElement<Dim> axial_;
   SparseMatrix mass_;
   Vector gravity_load_;              // Q_gr on the free coordinates
-  Vector radial_mask_;               // 1 on the coordinates normal to the rotation axis, else 0
   SparseMatrix stiffness_pattern_;
   std::vector<int> value_slots_;     // element-local (a, b) -> position in stiffness_pattern_'s values
 };

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <sstream>
 
 #include "common/Errors.hpp"
+#include "common/Format.hpp"
 #include "linear/BesselLinearization.hpp"
 
 namespace helicoseir::ancf {
@@ -43,13 +43,6 @@ int nodal_sign_changes(const CableModel<2>& model, const Eigen::VectorXd& q) {
   return changes;
 }
 
-std::string format_value(double v) {
-  std::ostringstream s;
-  s.precision(4);
-  s << v;
-  return s.str();
-}
-
 void check_tensions(const CableModel<2>& model, const Eigen::VectorXd& q,
                     const std::vector<shooting::ShapeSample>& shape, const AnalysisOptions& options,
                     EquilibriumStability& out) {
@@ -65,8 +58,8 @@ void check_tensions(const CableModel<2>& model, const Eigen::VectorXd& q,
   out.max_tension_error = max_error / max_continuum;
   if (out.max_tension_error > options.tension_tolerance) {
     out.warnings.push_back("locking suspected: quadrature-point tensions differ from the continuum tension by up to " +
-                           format_value(out.max_tension_error) + " of its maximum (min tension " +
-                           format_value(out.min_tension) +
+                           format_number(out.max_tension_error, 4) + " of its maximum (min tension " +
+                           format_number(out.min_tension, 4) +
                            "); use more elements or the default projected axial strain");
   }
 }
@@ -149,24 +142,25 @@ CableModel<2> make_model(double alpha, const AnalysisOptions& options) {
 CableModel<2> model_at(const CableModel<2>& model, double alpha) { return model.with_omega(omega_at(alpha)); }
 
 EquilibriumStability analyze_equilibrium(const shooting::Equilibrium& e, const AnalysisOptions& options) {
-  const CableModel<2> model = make_model(e.alpha, options);
+  return analyze_equilibrium(make_model(e.alpha, options), e, options);
+}
+
+EquilibriumStability analyze_equilibrium(const CableModel<2>& model, const shooting::Equilibrium& e,
+                                         const AnalysisOptions& options) {
   try {
     return analyze(model, model.from_equilibrium(e), e.shape, e.mode, e.y_free, options);
   } catch (const ConvergenceError& plain) {
-    return analyze_from_arc_start(model, e, options, plain);
-  }
-}
-
-EquilibriumStability analyze_from_arc_start(const CableModel<2>& model, const shooting::Equilibrium& e,
-                                            const AnalysisOptions& options, const ConvergenceError& first) {
-  // Eight samples per element put one on every node, so the nodal data are the continuum's own.
-  const shooting::Equilibrium fine = shooting::ShootingSolver().describe(e.tau_free, e.alpha, 8 * model.elements() + 1);
-  try {
-    return analyze(model, model.from_equilibrium(fine, true, CableModel<2>::Slopes::Arc), e.shape, e.mode, e.y_free,
-                   options);
-  } catch (const ConvergenceError& second) {
-    throw ConvergenceError(std::string(first.what()) + " From the arc start (slopes kept on each element's arc): " +
-                           second.what());
+    // The arc start: eight samples per element put one on every node, so the nodal data are the
+    // continuum's own, and the slopes are kept on each element's arc (see CableModel::from_equilibrium).
+    const shooting::Equilibrium fine =
+        shooting::ShootingSolver().describe(e.tau_free, e.alpha, 8 * model.elements() + 1);
+    try {
+      return analyze(model, model.from_equilibrium(fine, true, CableModel<2>::Slopes::Arc), e.shape, e.mode,
+                     e.y_free, options);
+    } catch (const ConvergenceError& arc) {
+      throw ConvergenceError(std::string(plain.what()) + " From the arc start (slopes kept on each element's arc): " +
+                             arc.what());
+    }
   }
 }
 

@@ -12,7 +12,6 @@
 #include "ancf/CableModel.hpp"
 #include "ancf/ModalStability.hpp"
 #include "ancf/StaticSolver.hpp"
-#include "common/Errors.hpp"
 #include "shooting/ShootingSolver.hpp"
 
 namespace helicoseir::ancf {
@@ -53,18 +52,17 @@ CableModel<2> make_model(double alpha, const AnalysisOptions& options);
 // A model from make_model moved to another alpha without rebuilding its matrices (for sweeps).
 CableModel<2> model_at(const CableModel<2>& model, double alpha);
 
-// Stability of a non-trivial equilibrium found by shooting (its mode is e.mode).
+// Stability of a non-trivial equilibrium found by shooting (its mode is e.mode). The statics start from the
+// shooting shape; where Newton fails from there (high modes at high alpha, which turn sharply within an
+// element) they start again from the arc start: the shape re-sampled on every node, slopes kept on each
+// element's arc (see CableModel::from_equilibrium). Its ConvergenceError reports both failures.
 EquilibriumStability analyze_equilibrium(const shooting::Equilibrium& e, const AnalysisOptions& options);
-// The same on a given model (make_model(e.alpha, options), built once by a caller that also seeds from it)
-// from a given start (e.g. a sweep's predicted equilibrium): it must have the model's dof.
+// The same on a given model (make_model(e.alpha, options), or model_at of one).
+EquilibriumStability analyze_equilibrium(const CableModel<2>& model, const shooting::Equilibrium& e,
+                                         const AnalysisOptions& options);
+// From a given start only (e.g. a sweep's predicted equilibrium): it must have the model's dof.
 EquilibriumStability analyze_equilibrium(const CableModel<2>& model, const shooting::Equilibrium& e,
                                          const AnalysisOptions& options, const Eigen::VectorXd& start);
-// The same from the arc start (the shape re-sampled on every node, slopes kept on the arc of each element,
-// see CableModel::from_equilibrium): the second start when Newton fails from the plain one, which happens
-// where high modes at high alpha turn sharply within an element. Its ConvergenceError says that `first`
-// (the plain start's failure) came before.
-EquilibriumStability analyze_from_arc_start(const CableModel<2>& model, const shooting::Equilibrium& e,
-                                            const AnalysisOptions& options, const ConvergenceError& first);
 // Stability of the vertical state at alpha.
 EquilibriumStability analyze_vertical(double alpha, const AnalysisOptions& options);
 // The same on a given model (make_model(alpha, options) or model_at of one).

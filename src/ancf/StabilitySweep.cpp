@@ -63,7 +63,8 @@ class CorrectionPredictor {
 
  private:
   // Modes 1-5, 50 points each, total Newton iterations (linear / quadratic / cubic): to alpha = 50
-  // 735 / 1228 / 1064, to alpha = 100 1986 / 1093 / 974. Cubic is never far from the best.
+  // 735 / 1228 / 1064, to alpha = 100 1986 / 1093 / 974. Cubic is the best to 100 and within 45% of the
+  // best to 50; linear is twice as bad to 100.
   static constexpr std::size_t kOrder = 3;
   struct Sample {
     double y_free;
@@ -81,14 +82,10 @@ EquilibriumStability analyze_predicted(const CableModel<2>& model, const shootin
     try {
       return analyze_equilibrium(model, e, options, seed + predictor.predict(e.y_free));
     } catch (const ConvergenceError&) {
-      // the seed alone, with the full EA continuation behind it
+      // the seed alone, then the arc start
     }
   }
-  try {
-    return analyze_equilibrium(model, e, options, seed);
-  } catch (const ConvergenceError& plain) {
-    return analyze_from_arc_start(model, e, options, plain);
-  }
+  return analyze_equilibrium(model, e, options);
 }
 
 void sweep_branch(BranchStability& branch, const SweepOptions& options,

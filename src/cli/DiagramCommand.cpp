@@ -70,9 +70,10 @@ std::string summary(const BifurcationDiagram& d, double seconds, const std::stri
   std::ostringstream s;
   s.precision(3);
   s << "diagram: " << d.branches.size() << " branches (vertical state and " << d.branches.size() - 1
-    << (d.branches.size() == 2 ? " mode), " : " modes), ") << d.point_count() << " points, " << count[SpecialType::BranchPoint] << " BP, "
-    << count[SpecialType::Fold] << " LP, " << count[SpecialType::Label] << " UZ in " << seconds << " s; wrote "
-    << out << "/{branches.csv,special_points.csv" << (drawn ? ",diagram.png,diagram.svg" : ",diagram.gp")
+    << (d.branches.size() == 2 ? " mode), " : " modes), ") << d.point_count() << " points, "
+    << count[SpecialType::BranchPoint] << " BP, " << count[SpecialType::Fold] << " LP, " << count[SpecialType::Label]
+    << " UZ in " << seconds << " s; wrote " << out << "/{branches.csv,special_points.csv"
+    << (drawn ? ",diagram.png,diagram.svg" : ",diagram.gp")
     << (shapes ? (drawn ? ",shapes.png,shapes.svg" : ",shapes.csv,shapes.gp") : "") << "}\n";
   return s.str();
 }
@@ -207,11 +208,12 @@ int run_diagram(const DiagramOptions& o) {
       continuation::compute_diagram(settings, [&](const std::string& message) { progress.update(message); });
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   progress.update("writing figures");
+  const bool labelled = !settings.labels.empty();  // from --at or --at-omega
   std::vector<output::Figure> figures{diagram_figure(d, o.log_alpha, "diagram")};
-  if (!o.at.empty()) figures.push_back(shapes_figure(d));
+  if (labelled) figures.push_back(shapes_figure(d));
   const bool drawn = output::render(o.out, figures);
   progress.finish();
-  std::cout << summary(d, seconds, o.out, !o.at.empty(), drawn);
+  std::cout << summary(d, seconds, o.out, labelled, drawn);
   return 0;
 }
 

@@ -8,7 +8,6 @@ namespace helicoseir {
 class Progress {
  public:
   explicit Progress(bool quiet = false);
-  bool enabled() const { return enabled_; }
   // Overwrites the current progress line.
   void update(const std::string& message) const;
   // Ends the progress line (if any was drawn).

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 #include "common/Errors.hpp"
+#include "common/Format.hpp"
 #include "continuation/HelicoseirProblems.hpp"
 #include "linear/BesselLinearization.hpp"
 
@@ -17,13 +17,6 @@ constexpr double kVerticalStart = 1.0;
 // Free-end radius of the first point of a switched branch: the linear mode of that amplitude, where the
 // nonlinear correction (relative O(y^2)) is far below the corrector's tolerance for the node count.
 constexpr double kSeedRadius = 1e-3;
-
-std::string str(double v) {
-  std::ostringstream s;
-  s.precision(15);
-  s << v;
-  return s.str();
-}
 
 Options vertical_options(const DiagramSettings& s) {
   Options o;
@@ -76,7 +69,7 @@ std::vector<double> DiagramBuilder::trace_vertical_state() {
   const Branch b = trace(problem, Eigen::VectorXd::Zero(1), kVerticalStart, Eigen::Vector2d(0.0, 1.0),
                          vertical_options(settings_), [&](const Point& p) {
                            branch.points.push_back({problem.equilibrium(p), p.step, p.newton_iterations});
-                           report("vertical state: alpha = " + str(VerticalStateProblem::alpha(p.lambda)));
+                           report("vertical state: alpha = " + format_number(VerticalStateProblem::alpha(p.lambda)));
                          });
   diagram_.branches.push_back(std::move(branch));
   std::vector<double> critical;
@@ -88,7 +81,7 @@ std::vector<double> DiagramBuilder::trace_vertical_state() {
     diagram_.special_points.push_back({SpecialType::BranchPoint, e.mode, e});
   }
   if (static_cast<int>(critical.size()) < settings_.last_mode) {
-    throw ConvergenceError("the vertical state traced to alpha = " + str(settings_.alpha_max) + " shows " +
+    throw ConvergenceError("the vertical state traced to alpha = " + format_number(settings_.alpha_max) + " shows " +
                            std::to_string(critical.size()) + " branch points, fewer than mode " +
                            std::to_string(settings_.last_mode) + " needs; try a tighter shooting tolerance");
   }
@@ -98,7 +91,7 @@ std::vector<double> DiagramBuilder::trace_vertical_state() {
 shooting::Equilibrium DiagramBuilder::labelled(int mode, double alpha, double tau0_guess) const {
   shooting::Equilibrium e = solver_.refine(alpha, tau0_guess, settings_.shape_samples);
   if (e.mode != mode) {
-    throw ConvergenceError("the labelled point at alpha = " + str(alpha) + " refined onto mode " +
+    throw ConvergenceError("the labelled point at alpha = " + format_number(alpha) + " refined onto mode " +
                            std::to_string(e.mode) + " instead of mode " + std::to_string(mode) +
                            "; try a smaller continuation step");
   }
@@ -119,20 +112,21 @@ void DiagramBuilder::trace_mode(int mode, double alpha_n) {
     shooting::Equilibrium e = problem.equilibrium(p);
     if (e.mode != mode || !(p.u(0) > 0.0)) {
       throw ConvergenceError("the branch switched at the branch point alpha_" + std::to_string(mode) + " = " +
-                             str(alpha_n) + " reached an equilibrium with free-end radius " + str(p.u(0)) +
-                             " and " + std::to_string(e.mode - 1) + " nodes at alpha = " + str(alpha) +
-                             " instead of mode " + std::to_string(mode) + " (" + std::to_string(mode - 1) +
-                             " nodes); it did not stay on the mode-" + std::to_string(mode) +
-                             " branch; try a smaller continuation step");
+                             format_number(alpha_n) + " reached an equilibrium with free-end radius " +
+                             format_number(p.u(0)) + " and " + std::to_string(e.mode - 1) +
+                             " nodes at alpha = " + format_number(alpha) + " instead of mode " + std::to_string(mode) +
+                             " (" + std::to_string(mode - 1) + " nodes); it did not stay on the mode-" +
+                             std::to_string(mode) + " branch; try a smaller continuation step");
     }
     branch.points.push_back({e, p.step, p.newton_iterations});
-    report("mode " + std::to_string(mode) + ": alpha = " + str(alpha) + ", y_free = " + str(e.y_free));
+    report("mode " + std::to_string(mode) + ": alpha = " + format_number(alpha) +
+           ", y_free = " + format_number(e.y_free));
   };
   const Branch b = trace(problem, seed, p_n, Eigen::Vector2d(1.0, 0.0), options, observe);
   if (b.stop != StopReason::LambdaMax) {
     throw ConvergenceError("the mode-" + std::to_string(mode) + " branch stopped at alpha = " +
-                           str(ModeBranchProblem::alpha(b.points.back().lambda)) + " before alpha_max = " +
-                           str(settings_.alpha_max) + " after " + std::to_string(b.points.size()) +
+                           format_number(ModeBranchProblem::alpha(b.points.back().lambda)) + " before alpha_max = " +
+                           format_number(settings_.alpha_max) + " after " + std::to_string(b.points.size()) +
                            " points; try a larger step");
   }
   // Labels between the branch point and the first traced point (within O(kSeedRadius^2) of alpha_n):
@@ -175,16 +169,16 @@ void validate(const DiagramSettings& s) {
   }
   const double needed = linear::critical_alpha(s.last_mode);
   if (!(s.alpha_max > needed && s.alpha_max <= kMaxDiagramAlpha)) {
-    throw InputError("alpha-max = " + str(s.alpha_max) + " is out of range: mode " + std::to_string(s.last_mode) +
-                     " needs alpha-max in (alpha_" + std::to_string(s.last_mode) + " = " + str(needed) + ", " +
-                     str(kMaxDiagramAlpha) + "]");
+    throw InputError("alpha-max = " + format_number(s.alpha_max) + " is out of range: mode " +
+                     std::to_string(s.last_mode) + " needs alpha-max in (alpha_" + std::to_string(s.last_mode) + " = " +
+                     format_number(needed) + ", " + format_number(kMaxDiagramAlpha) + "]");
   }
   const double lowest = linear::critical_alpha(s.first_mode);
   for (const double a : s.labels) {
     if (!(a > lowest && a <= s.alpha_max)) {
-      throw InputError("labelled alpha " + str(a) + " is out of range: need alpha_" +
-                       std::to_string(s.first_mode) + " = " + str(lowest) + " < alpha <= alpha-max = " +
-                       str(s.alpha_max) + " (no requested mode exists below alpha_" +
+      throw InputError("labelled alpha " + format_number(a) + " is out of range: need alpha_" +
+                       std::to_string(s.first_mode) + " = " + format_number(lowest) + " < alpha <= alpha-max = " +
+                       format_number(s.alpha_max) + " (no requested mode exists below alpha_" +
                        std::to_string(s.first_mode) + ")");
     }
   }

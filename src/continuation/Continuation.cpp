@@ -213,9 +213,7 @@ std::optional<Event> Tracer::locate_crossing(EventKind kind, double label, const
   Eigen::VectorXd normal = Eigen::VectorXd::Zero(n + 1);
   normal(n) = p.tangent(n) > 0.0 ? 1.0 : -1.0;  // keeps the tangent oriented along the tracing direction
   const Correction c = correct(predicted, normal);
-  if (!c.point || !c.point->tangent.allFinite() || p.tangent.dot(c.point->tangent) < std::cos(options_.max_turn)) {
-    return std::nullopt;
-  }
+  if (!acceptable(p, c)) return std::nullopt;
   Event e{kind, label, sigma, *c.point};
   e.point.step = sigma;
   return e;

@@ -1,6 +1,6 @@
 #pragma once
 // The helicoseir's equilibria R(tau0, alpha) = 0 (shooting residual) as continuation problems, in
-// coordinates that keep the arclength well scaled over alpha in [1, 1e4]:
+// coordinates that keep the arclength well scaled over alpha in [1/4, 1e4]:
 //   - the vertical state tau0 = 0 in q = 2 sqrt(alpha): its linear test function dR/dtau0 behaves like
 //     J0(q), so consecutive branch points are about pi apart in q for every n and a step bounded by 1
 //     cannot jump over two of them;
@@ -8,7 +8,8 @@
 //     with the deflated residual R / tau0, which removes the vertical root: near a branch point the
 //     branch is then a regular curve p ~ p_n + c y^2 instead of a pitchfork crossing the vertical state.
 // Both remember their last shot: the corrector's last evaluation is the accepted point's, so the
-// equilibrium quantities of a traced point cost no new integration.
+// equilibrium quantities of a traced point cost no new integration (except after a step that held a
+// special point, whose location shot since).
 #include <optional>
 
 #include "continuation/Continuation.hpp"

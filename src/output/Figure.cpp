@@ -38,8 +38,9 @@ class Rendering {
  public:
   Rendering(const fs::path& dir, const Figure& f, const std::string& terminal, const std::string& ext)
       : tmp_(dir / (f.name + ext)),
-        fd_(::open(tmp_.path().c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644)),
-        gnuplot_(std::make_unique<Gnuplot>(kGnuplot)) {
+        fd_(::open(tmp_.path().c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644)) {
+    if (fd_ < 0) return;  // nothing to render into: finish() reports it
+    gnuplot_ = std::make_unique<Gnuplot>(kGnuplot);
     *gnuplot_ << "cd '" << dir.string() << "'\n"
               << "set terminal " << terminal << " size " << f.width << "," << f.height << "\n"
               << "set output '/dev/fd/" << fd_ << "'\n"

@@ -56,7 +56,8 @@ auto make_stepper(double relative_tolerance, double tau0) {
   return odeint::make_controlled(abs_tol, relative_tolerance, odeint::runge_kutta_fehlberg78<State>());
 }
 
-// Node counts only need the sign of y away from the top: a loose tolerance is enough for bracketing.
+// Node counts only need the signs of y at the steps and at the top: a loose tolerance is enough for
+// bracketing.
 constexpr double kBracketingTolerance = 1e-9;
 
 // Counts sign changes of alpha*y = tau + z tau' at the integrator's steps, before and at the top.
@@ -179,12 +180,10 @@ namespace {
 struct Deflated {
   double value;
   double slope;
-  int sign_changes;
 };
 
 Deflated deflate(const Shot& shot) {
-  return {shot.residual / shot.tau0, (shot.d_tau0 * shot.tau0 - shot.residual) / (shot.tau0 * shot.tau0),
-          shot.interior_sign_changes};
+  return {shot.residual / shot.tau0, (shot.d_tau0 * shot.tau0 - shot.residual) / (shot.tau0 * shot.tau0)};
 }
 
 }  // namespace

@@ -15,7 +15,7 @@ struct ShootingOptions {
   int max_newton_iterations = 40;
 };
 
-// One shot: residual, its exact derivatives, and the shape's node count.
+// One shot: residual, its exact derivatives, the shape's node counts, the top slope and the depth.
 struct Shot {
   double tau0 = 0.0;
   double alpha = 0.0;

@@ -1,6 +1,6 @@
 // The helicoseir's bifurcation diagram checked against what does not come from the continuation: the
-// Bessel zeros (branch points), the shooting solver's own bracketing scan at fixed alpha (branch points
-// and labelled points), and Kolodner's theorem (no folds, no further branch points, one branch per mode).
+// Bessel zeros (branch points), the shooting solver's own solve at fixed alpha (bisection on the node
+// count, then Newton; branch points and labelled points), and Kolodner's theorem (no folds, no further branch points, one branch per mode).
 #include <gtest/gtest.h>
 
 #include <algorithm>

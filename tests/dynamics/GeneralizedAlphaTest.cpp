@@ -81,7 +81,7 @@ TEST(GeneralizedAlpha, AdaptiveStepMeetsTheToleranceOnTheOscillator) {
 TEST(GeneralizedAlpha, UndampedPendulumConservesEnergyWithoutDrift) {
   const double w = 2.0;
   const Pendulum system(w, 0.0);
-  // Trapezoidal limit (rho = 1): no algorithmic dissipation. Swing of 2 rad, about 13 periods: the energy
+  // Trapezoidal limit (rho = 1): no algorithmic dissipation. Swing of 2 rad (period about 4.2 at this amplitude), about 10 periods: the energy
   // error must stay bounded (no drift) and shrink like h^2 ~ rtol^(2/3) as the tolerance is tightened.
   // Largest relative energy error before and after t_split, integrating to t_end.
   const auto worst_errors = [&](double rtol, double t_split, double t_end) {

@@ -93,7 +93,7 @@ TEST(ShootingSolver, IndependentOfToleranceSeriesOrderAndStartPoint) {
 
 TEST(ShootingSolver, KolodnerCountOfEquilibria) {
   // For alpha in (alpha_n, alpha_{n+1}] there are exactly n non-trivial equilibria up to mirror symmetry.
-  // Counted here by an independent, much finer sign scan of R / tau0 than the solver's own.
+  // Counted here by an independent sign scan of R / tau0 (the solver counts nodes instead).
   const ShootingSolver solver;
   for (const double alpha : {1.5, 7.0, 7.7, 18.7, 30.0, 50.0, linear::critical_alpha(4)}) {
     const int n = linear::modes_below(alpha);
