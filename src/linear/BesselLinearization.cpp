@@ -1,6 +1,7 @@
 #include "linear/BesselLinearization.hpp"
 
 #include <cmath>
+#include <limits>
 #include <gsl/gsl_sf_bessel.h>
 #include <string>
 
@@ -43,10 +44,22 @@ double LinearModeShape::radius(double s) const {
 }
 
 double LinearModeShape::slope(double s) const {
-  // tau / tau0 = J1(x) / (x/2) with x = 2 sqrt(alpha z); tau0 = alpha * y_free.
-  const double x = 2.0 * std::sqrt(alpha * (1.0 - s));
-  const double ratio = x < 1e-8 ? 1.0 - x * x / 8.0 : 2.0 * gsl_sf_bessel_J1(x) / x;
-  return alpha * ratio;
+  // tau0 = alpha * y_free.
+  return alpha * linear_slope_ratio(alpha, 1.0 - s);
+}
+
+double linear_slope_ratio(double alpha, double z) {
+  const double x = 2.0 * std::sqrt(alpha * z);
+  return x < 1e-8 ? 1.0 - x * x / 8.0 : 2.0 * gsl_sf_bessel_J1(x) / x;
+}
+
+ValueWithError linear_top_residual(double alpha) {
+  const double x = 2.0 * std::sqrt(alpha);
+  gsl_sf_result j0;
+  gsl_sf_bessel_J0_e(x, &j0);
+  // alpha is known to half an ulp, so x to a quarter of its own ulp; J0' = -J1.
+  const double rounding = 0.5 * std::numeric_limits<double>::epsilon() * x * std::abs(gsl_sf_bessel_J1(x));
+  return {j0.val, j0.err + rounding};
 }
 
 LinearModeShape linear_mode(int n) { return {n, critical_alpha(n)}; }

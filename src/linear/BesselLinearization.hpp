@@ -17,6 +17,17 @@ double hanging_chain_omega(int n, const PhysicalScales& scales);
 // Number of modes that exist at alpha, i.e. the count of alpha_n < alpha.
 int modes_below(double alpha);
 
+// The linearized top residual R / tau0 = J0(2 sqrt(alpha)) with a bound on its absolute error: GSL's own
+// estimate plus the effect of rounding alpha to a double. Near alpha_n this error, not the solver, limits
+// how well the amplitude y_free ~ sqrt(alpha - alpha_n) is determined.
+struct ValueWithError {
+  double value;
+  double error;
+};
+ValueWithError linear_top_residual(double alpha);
+// tau / tau0 of the linear solution at the free-end distance z: 2 J1(x) / x with x = 2 sqrt(alpha z).
+double linear_slope_ratio(double alpha, double z);
+
 struct CriticalValue {
   int mode;
   double j0;

@@ -14,6 +14,7 @@
 #include "common/Errors.hpp"
 #include "linear/BesselLinearization.hpp"
 #include "shooting/FreeEndSeries.hpp"
+#include "shooting/OnsetFormulation.hpp"
 
 namespace helicoseir::shooting {
 namespace odeint = boost::numeric::odeint;
@@ -188,7 +189,29 @@ Deflated deflate(const Shot& shot) {
 
 }  // namespace
 
+// Below this relative distance from alpha_n the direct residual loses more than 1e-10 of y_free to
+// cancellation (its error is about 1e-13 / (2 distance)), so the onset formulation takes over.
+constexpr double kOnsetDistance = 1e-3;
+
+double ShootingSolver::onset_mode_root(double alpha, int mode) const {
+  const OnsetRoot root = onset_root(alpha, options_.relative_tolerance);
+  if (!(root.relative_error <= options_.accuracy)) {
+    const double critical = linear::critical_alpha(mode);
+    std::ostringstream msg;
+    msg.precision(3);
+    msg << "alpha lies only " << alpha / critical - 1.0 << " (relative) above alpha_" << mode
+        << ": there y_free ~ sqrt(alpha - alpha_" << mode << ") is determined only to " << root.relative_error
+        << " relative, by the rounding of alpha to a double (the required accuracy is " << options_.accuracy;
+    msg.precision(15);
+    msg << "); y_free = " << root.tau0 / alpha << " to that accuracy. Accept it by raising the accuracy bound"
+        << " (solve --accuracy), or choose an alpha farther from alpha_" << mode << " = " << critical;
+    throw ConvergenceError(msg.str());
+  }
+  return root.tau0;
+}
+
 double ShootingSolver::mode_root(double alpha, int mode) const {
+  if (alpha / linear::critical_alpha(mode) - 1.0 < kOnsetDistance) return onset_mode_root(alpha, mode);
   // The count is >= mode for the smallest amplitudes (linear theory) and 0 for a nearly horizontal end.
   double lo = 1e-12, hi = 1.0 - 1e-12;
   const auto zeros = [&](double y) { return shoot_to_tolerance(alpha * y, alpha, kBracketingTolerance).zeros_to_top; };

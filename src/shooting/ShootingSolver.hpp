@@ -13,6 +13,9 @@ struct ShootingOptions {
   int series_order = 14;              // terms of the free-end series
   double series_start = 1e-2;         // z0 = series_start / (1 + alpha)
   int max_newton_iterations = 40;
+  // solve() refuses (ConvergenceError) an amplitude whose relative error bound exceeds this. It matters only
+  // right above a branch point, where y_free ~ sqrt(alpha - alpha_n) inherits the rounding of alpha.
+  double accuracy = 1e-10;
 };
 
 // One shot: residual, its exact derivatives, the shape's node counts, the top slope and the depth.
@@ -67,6 +70,7 @@ class ShootingSolver {
   // The mode-n equilibrium at alpha > alpha_n from scratch. Zeros of y enter through the top one at a
   // time, exactly at the equilibria, so the mode-n root is where zeros_to_top drops from n to n - 1:
   // bisection on that count in the free-end radius brackets it, safeguarded Newton finishes it.
+  // Within 1e-3 (relative) of alpha_n the onset formulation (OnsetFormulation.hpp) replaces the bracket.
   // Throws InputError when the mode does not exist at alpha.
   Equilibrium solve(double alpha, int mode, int samples = 201) const;
 
@@ -83,6 +87,7 @@ class ShootingSolver {
  private:
   Shot shoot_to_tolerance(double tau0, double alpha, double relative_tolerance) const;
   double mode_root(double alpha, int mode) const;
+  double onset_mode_root(double alpha, int mode) const;
   double bracketed_root(double alpha, double y_lo, double y_hi) const;
   ShootingOptions options_;
 };

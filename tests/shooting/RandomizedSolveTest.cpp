@@ -1,6 +1,9 @@
-// Property test over random valid inputs (issue 7): for modes 1-8 and alpha in (alpha_n, 1e4], solve either
-// returns the requested mode with finite values passing the integral-form check, or throws
-// ConvergenceError; never a wrong mode, never a NaN.
+// Property test over random valid inputs: for modes 1-8 and alpha in (alpha_n, 1e4], solve either returns
+// the requested mode with y_free right to 1e-10 against an independent value, or refuses with a
+// ConvergenceError, and refuses only where the amplitude cannot be determined to that accuracy (within
+// about 1e-5 of alpha_n, where it inherits the rounding of alpha). The independent values: long-double
+// direct shooting within 1e-2 of alpha_n, a second solve with a tighter tolerance, a longer series and
+// another start point elsewhere.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,44 +11,48 @@
 
 #include "common/Errors.hpp"
 #include "linear/BesselLinearization.hpp"
-#include "shooting/ShapeSpline.hpp"
+#include "shooting/LongDoubleShooting.hpp"
 #include "shooting/ShootingSolver.hpp"
 
 namespace helicoseir::shooting {
 namespace {
 
-double draw_alpha(std::mt19937_64& rng, double critical) {
+double draw_distance(std::mt19937_64& rng, double critical) {
   // Half the draws crowd the branch point (relative distance 1e-10 .. 1), half spread log-uniformly to 1e4.
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  if (u(rng) < 0.5) return critical * (1.0 + std::pow(10.0, -10.0 + 10.0 * u(rng)));
-  return std::exp(std::log(critical) + (std::log(1e4) - std::log(critical)) * u(rng));
+  if (u(rng) < 0.5) return std::pow(10.0, -10.0 + 10.0 * u(rng));
+  return std::exp((std::log(1e4) - std::log(critical)) * u(rng)) - 1.0;
 }
 
-TEST(RandomizedSolve, RightModeAndIntegralFormOrAConvergenceError) {
-  std::mt19937_64 rng(20261212);
+double independent_y_free(double alpha, double distance, double tau0_guess) {
+  if (distance < 1e-2) return double(testing::long_double_root(alpha, tau0_guess) / alpha);
+  ShootingOptions other;
+  other.relative_tolerance = 1e-14;
+  other.series_order = 22;
+  other.series_start = 3e-2;
+  return ShootingSolver(other).refine(alpha, tau0_guess).y_free;
+}
+
+TEST(RandomizedSolve, RightAmplitudeOrARefusalWhereItCannotBeDetermined) {
+  std::mt19937_64 rng(20261215);
   const ShootingSolver solver;
   int converged = 0;
   for (int trial = 0; trial < 48; ++trial) {
     const int mode = 1 + trial % 8;
-    const double alpha = draw_alpha(rng, linear::critical_alpha(mode));
+    const double critical = linear::critical_alpha(mode);
+    const double distance = draw_distance(rng, critical);
+    const double alpha = critical * (1.0 + distance);
     try {
-      const Equilibrium e = solver.solve(alpha, mode, 2001);
+      const Equilibrium e = solver.solve(alpha, mode);
       ++converged;
       ASSERT_EQ(e.mode, mode) << "alpha " << alpha;
-      ASSERT_TRUE(std::isfinite(e.y_free) && std::isfinite(e.t_top) && std::isfinite(e.x_free)) << alpha;
-      ASSERT_GT(e.y_free, 0.0);
-      ASSERT_LT(e.y_free, 1.0);
-      const testing::ShapeSpline y(e.shape, [](const ShapeSample& p) { return p.y; });
-      for (int i = 1; i < 10; ++i) {
-        const ShapeSample& p = e.shape[i * 200];
-        EXPECT_NEAR((1 - p.s) * std::tan(p.phi), alpha * y.integral(p.s, 1.0), 1e-6 * alpha)
-            << "mode " << mode << " alpha " << alpha << " s " << p.s;
-      }
+      const double reference = independent_y_free(alpha, distance, e.tau_free);
+      EXPECT_NEAR(e.y_free, reference, 1e-10 * reference) << "mode " << mode << " distance " << distance;
     } catch (const ConvergenceError& e) {
-      EXPECT_NE(std::string(e.what()).find("alpha"), std::string::npos) << e.what();
+      EXPECT_LT(distance, 1e-5) << "mode " << mode << " alpha " << alpha << ": " << e.what();
     }
   }
-  EXPECT_GE(converged, 40);  // only draws within ~1e-10 of a branch point may fail
+  EXPECT_GE(converged, 30);  // the draws below 1e-5 are about a quarter
 }
 
 }  // namespace

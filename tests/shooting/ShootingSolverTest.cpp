@@ -9,9 +9,14 @@
 namespace helicoseir::shooting {
 namespace {
 
-TEST(ShootingSolver, VerticalChainIsAnEquilibrium) {
-  const Shot shot = ShootingSolver().shoot(0.0, 10.0);
-  EXPECT_EQ(shot.residual, 0.0);
+TEST(ShootingSolver, LinearizedResidualOnTheVerticalChainIsTheBesselFunction) {
+  // dR/dtau0 at tau0 = 0 comes from the variational equations started by the series; the linear theory
+  // gives it in closed form, J0(2 sqrt(alpha)) (GSL).
+  const ShootingSolver solver;
+  for (const double alpha : {0.3, 1.4, 10.0, 40.8, 200.0, 1e3}) {
+    const double bessel = linear::linear_top_residual(alpha).value;
+    EXPECT_NEAR(solver.shoot(0.0, alpha).d_tau0, bessel, 1e-11) << "alpha " << alpha;
+  }
 }
 
 TEST(ShootingSolver, ResidualIsOddInTheFreeEndSlope) {
