@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <sstream>
 
 #include "common/Errors.hpp"
 #include "common/Format.hpp"
@@ -77,9 +78,29 @@ void check_modal(EquilibriumStability& out) {
   }
 }
 
+// A discrete equilibrium of mode n has n - 1 sign changes of y at the nodes and an amplitude near the one
+// expected on the discrete branch; Newton started near a branch point can instead fall onto the vertical
+// state (or another branch), whose count must never be reported for the mode.
+void check_on_branch(const EquilibriumStability& out, double expected_y_free) {
+  const bool right_nodes = out.interior_sign_changes == out.mode - 1;
+  const bool right_amplitude = std::abs(out.y_free) >= 0.25 * std::abs(expected_y_free);
+  if (right_nodes && right_amplitude) return;
+  std::ostringstream msg;
+  msg.precision(4);
+  msg << "the ANCF statics at alpha = " << out.alpha << " left the mode-" << out.mode << " branch: ";
+  if (!right_amplitude) {
+    msg << "free-end radius " << out.y_free << " where about " << expected_y_free
+        << " is expected on the discrete branch (it fell onto the vertical state)";
+  } else {
+    msg << "the discrete shape has " << out.interior_sign_changes << " sign changes of y, mode " << out.mode
+        << " has " << out.mode - 1;
+  }
+  throw ConvergenceError(msg.str());
+}
+
 EquilibriumStability analyze(const CableModel<2>& model, const Eigen::VectorXd& start,
                              const std::vector<shooting::ShapeSample>& shape, int mode, double y_free_shooting,
-                             const AnalysisOptions& options) {
+                             const AnalysisOptions& options, double expected_y_free) {
   EquilibriumStability out;
   out.alpha = model.parameters().alpha();
   out.mode = mode;
@@ -96,6 +117,7 @@ EquilibriumStability analyze(const CableModel<2>& model, const Eigen::VectorXd& 
   out.x_free = end[0];
   out.y_free = end[1];
   out.interior_sign_changes = nodal_sign_changes(model, out.q);
+  if (mode > 0) check_on_branch(out, expected_y_free);
 
   const auto eigen_start = Clock::now();
   const double omega2 = model.parameters().omega * model.parameters().omega;
@@ -145,28 +167,150 @@ EquilibriumStability analyze_equilibrium(const shooting::Equilibrium& e, const A
   return analyze_equilibrium(make_model(e.alpha, options), e, options);
 }
 
+namespace {
+
+// Within this relative distance of alpha_n the discrete branch point (shifted by the mesh and by the
+// extensibility) is computed: farther out the shift changes the amplitude by far less than the mesh does.
+constexpr double kOnsetDistance = 1e-2;
+
+// The discrete mode-n branch starts at alpha_n^h, not at alpha_n: its amplitude near onset is about
+// y_free sqrt((alpha - alpha_n^h) / (alpha - alpha_n)). Throws ConvergenceError when alpha <= alpha_n^h.
+struct DiscreteOnset {
+  bool near = false;         // within kOnsetDistance of alpha_n
+  double branch_point = 0.0;  // alpha_n^h when near
+  double amplitude_ratio = 1.0;
+};
+
+DiscreteOnset discrete_onset(const CableModel<2>& model, const shooting::Equilibrium& e,
+                             const AnalysisOptions& options) {
+  const double critical = linear::critical_alpha(e.mode);
+  if (e.alpha / critical - 1.0 >= kOnsetDistance) return {};
+  const double discrete = discrete_branch_point(model, e.mode, options);
+  if (!(e.alpha > discrete)) {
+    std::ostringstream msg;
+    msg.precision(10);
+    msg << "mode " << e.mode << " does not exist on this cable at alpha = " << e.alpha << ": its discrete branch"
+        << " point is alpha_" << e.mode << "^h = " << discrete << " (the continuum alpha_" << e.mode << " = "
+        << critical << ", shifted by the mesh and the extensibility EA); choose alpha above alpha_" << e.mode
+        << "^h, or more elements and a higher EA to move it toward alpha_" << e.mode;
+    throw ConvergenceError(msg.str());
+  }
+  return {true, discrete, std::sqrt((e.alpha - discrete) / (e.alpha - critical))};
+}
+
+// The shooting shape's departure from the vertical state scaled to the discrete branch's amplitude.
+Eigen::VectorXd scaled_start(const CableModel<2>& model, const Eigen::VectorXd& start, double ratio) {
+  if (ratio == 1.0) return start;
+  const Eigen::VectorXd vertical = model.vertical_state();
+  return vertical + ratio * (start - vertical);
+}
+
+// Near alpha_n^h, Newton at fixed alpha falls onto the vertical state from any start off the discrete
+// branch. The branch is regular in its amplitude, so the start is found there: the statics with y_free
+// fixed give the alpha of that amplitude, and the amplitude is corrected by the onset law
+// alpha = a + k y_free^2 until that alpha is the requested one. a is alpha_n^h at first; once two points
+// are known, a and k come from them (alpha_n^h itself is only as accurate as the statics' round-off floor).
+Eigen::VectorXd onset_start(const CableModel<2>& model, const shooting::Equilibrium& e,
+                            const AnalysisOptions& options, double discrete, double expected_y_free) {
+  const double alpha = model.parameters().alpha();
+  Eigen::VectorXd q = scaled_start(model, model.from_equilibrium(e), expected_y_free / e.y_free);
+  double y = expected_y_free;
+  double previous_y2 = 0.0, previous_alpha = discrete;
+  for (int correction = 0; correction < 12; ++correction) {
+    const AmplitudeSolution branch = solve_static_at_amplitude(model, q, y, options.statics);
+    if (!branch.converged) break;
+    q = branch.q;
+    if (std::abs(branch.alpha - alpha) <= 1e-12 * alpha) return q;
+    const double y2 = y * y;
+    const double slope = (branch.alpha - previous_alpha) / (y2 - previous_y2);
+    const double next_y2 = y2 + (alpha - branch.alpha) / slope;
+    if (!(slope > 0.0) || !(next_y2 > 0.0)) break;
+    previous_y2 = y2;
+    previous_alpha = branch.alpha;
+    const double ratio = std::sqrt(next_y2 / y2);
+    q = scaled_start(model, q, ratio);
+    y *= ratio;
+  }
+  std::ostringstream msg;
+  msg.precision(6);
+  msg << "the ANCF statics found no point of the discrete mode-" << e.mode << " branch at alpha = " << alpha
+      << " (its branch point alpha^h = " << discrete << "): the amplitude-constrained Newton did not converge";
+  throw ConvergenceError(msg.str());
+}
+
+}  // namespace
+
+double discrete_branch_point(const CableModel<2>& model, int mode, const AnalysisOptions& options) {
+  AnalysisOptions enough = options;
+  enough.stability.eigenvalues = std::max(options.stability.eigenvalues, mode + 1);
+  // On the vertical state the lateral eigenvalues are alpha_k^h - alpha exactly: the centrifugal term is
+  // -alpha M on the radial coordinates and nothing else depends on alpha there.
+  const EquilibriumStability vertical = analyze_vertical(model, enough);
+  return model.parameters().alpha() + vertical.modal.eigenvalues.at(mode - 1);
+}
+
+namespace {
+
+// The largest turn of the continuum tangent within one element, in radians.
+double turn_per_element(const shooting::Equilibrium& e, int elements) {
+  double rate = 0.0;
+  for (std::size_t i = 1; i < e.shape.size(); ++i) {
+    rate = std::max(rate, std::abs(e.shape[i].phi - e.shape[i - 1].phi) / (e.shape[i].s - e.shape[i - 1].s));
+  }
+  return rate / elements;
+}
+
+// What the user can change: only a mesh that cannot follow the shape is worth naming.
+std::string statics_advice(const shooting::Equilibrium& e, int elements) {
+  const double turn = turn_per_element(e, elements);
+  if (turn > 0.25) {
+    return " The shape turns by up to " + format_number(turn, 2) + " rad within one of the " +
+           std::to_string(elements) + " elements: more elements (--elements) let the mesh follow it.";
+  }
+  return " The mesh follows the shape (at most " + format_number(turn, 2) +
+         " rad per element); this point is beyond what the statics solver reaches.";
+}
+
+void warn_if_onset_shifted(EquilibriumStability& out, double discrete_branch_point) {
+  if (std::abs(out.y_free - out.y_free_shooting) <= 1e-3 * std::abs(out.y_free_shooting)) return;
+  out.warnings.push_back("near the branch point: the discrete branch starts at alpha^h = " +
+                         format_number(discrete_branch_point, 12) + " (mesh and extensibility), so the ANCF " +
+                         "free-end radius differs from the continuum's by " +
+                         format_number(out.y_free / out.y_free_shooting - 1.0, 3) + " (relative)");
+}
+
+}  // namespace
+
 EquilibriumStability analyze_equilibrium(const CableModel<2>& model, const shooting::Equilibrium& e,
                                          const AnalysisOptions& options) {
+  const DiscreteOnset onset = discrete_onset(model, e, options);
+  const double expected = onset.amplitude_ratio * e.y_free;
+  if (onset.near) {
+    EquilibriumStability out = analyze(model, onset_start(model, e, options, onset.branch_point, expected), e.shape,
+                                       e.mode, e.y_free, options, expected);
+    warn_if_onset_shifted(out, onset.branch_point);
+    return out;
+  }
   try {
-    return analyze(model, model.from_equilibrium(e), e.shape, e.mode, e.y_free, options);
+    return analyze(model, model.from_equilibrium(e), e.shape, e.mode, e.y_free, options, expected);
   } catch (const ConvergenceError& plain) {
     // The arc start: eight samples per element put one on every node, so the nodal data are the
     // continuum's own, and the slopes are kept on each element's arc (see CableModel::from_equilibrium).
     const shooting::Equilibrium fine =
-        shooting::ShootingSolver().describe(e.tau_free, e.alpha, 8 * model.elements() + 1);
+        shooting::ShootingSolver(options.shooting).describe(e.tau_free, e.alpha, 8 * model.elements() + 1);
     try {
       return analyze(model, model.from_equilibrium(fine, true, CableModel<2>::Slopes::Arc), e.shape, e.mode,
-                     e.y_free, options);
+                     e.y_free, options, expected);
     } catch (const ConvergenceError& arc) {
       throw ConvergenceError(std::string(plain.what()) + " From the arc start (slopes kept on each element's arc): " +
-                             arc.what());
+                             arc.what() + statics_advice(e, model.elements()));
     }
   }
 }
 
 EquilibriumStability analyze_equilibrium(const CableModel<2>& model, const shooting::Equilibrium& e,
                                          const AnalysisOptions& options, const Eigen::VectorXd& start) {
-  return analyze(model, start, e.shape, e.mode, e.y_free, options);
+  return analyze(model, start, e.shape, e.mode, e.y_free, options, discrete_onset(model, e, options).amplitude_ratio * e.y_free);
 }
 
 EquilibriumStability analyze_vertical(double alpha, const AnalysisOptions& options) {
@@ -175,7 +319,7 @@ EquilibriumStability analyze_vertical(double alpha, const AnalysisOptions& optio
 
 EquilibriumStability analyze_vertical(const CableModel<2>& model, const AnalysisOptions& options) {
   const std::vector<shooting::ShapeSample> shape = {{0.0, 0.0, 0.0, 0.0, 1.0}, {1.0, 1.0, 0.0, 0.0, 0.0}};
-  return analyze(model, model.vertical_state(), shape, 0, 0.0, options);
+  return analyze(model, model.vertical_state(), shape, 0, 0.0, options, 0.0);
 }
 
 std::vector<double> vertical_eigenvalues(double alpha, int count) {

@@ -16,6 +16,12 @@
 
 namespace helicoseir::ancf {
 
+inline shooting::ShootingOptions seed_shooting_options() {
+  shooting::ShootingOptions o;
+  o.accuracy = 1e-8;
+  return o;
+}
+
 struct AnalysisOptions {
   int elements = 64;
   double axial_stiffness = 1e6;     // EA / (mu g l)
@@ -24,6 +30,9 @@ struct AnalysisOptions {
   StaticOptions statics;
   StabilityOptions stability;
   double tension_tolerance = 0.05;  // flag |T_h - T| > this * max T (locking or a wrong state)
+  // The continuum seed. Its amplitude is needed to far less than the mesh's own error (1e-4 on 64 elements),
+  // so it may come closer to alpha_n than a `solve` (1e-10) before the rounding of alpha limits it.
+  shooting::ShootingOptions shooting = seed_shooting_options();
 
   void validate() const;  // InputError for element counts or stiffnesses out of range
 };
@@ -63,6 +72,11 @@ EquilibriumStability analyze_equilibrium(const CableModel<2>& model, const shoot
 // From a given start only (e.g. a sweep's predicted equilibrium): it must have the model's dof.
 EquilibriumStability analyze_equilibrium(const CableModel<2>& model, const shooting::Equilibrium& e,
                                          const AnalysisOptions& options, const Eigen::VectorXd& start);
+// The discrete branch point alpha_n^h of `model`'s mesh and stiffness, where its mode-n branch leaves the
+// vertical state (above the continuum alpha_n: consistent-mass Ritz values converge from above). Near it
+// the statics start from the shooting shape scaled to the discrete amplitude, and a point at or below it
+// is a ConvergenceError naming alpha_n^h.
+double discrete_branch_point(const CableModel<2>& model, int mode, const AnalysisOptions& options);
 // Stability of the vertical state at alpha.
 EquilibriumStability analyze_vertical(double alpha, const AnalysisOptions& options);
 // The same on a given model (make_model(alpha, options) or model_at of one).

@@ -14,8 +14,12 @@ namespace helicoseir::ancf {
 namespace {
 
 constexpr int kMaxMode = 50;
+// Steps of the continuation along the branch that reaches a single point where Newton fails from its own
+// start (the sweeps of modes 1-5 to alpha = 200 converge at every point with 25 per branch).
+constexpr int kContinuationPoints = 25;
 
 double alpha_at(const BranchStability& b, double alpha_max, int i, int points) {
+  if (i == points) return alpha_max;  // exactly, so that a single point can be reached by a sweep
   return b.alpha_start + (alpha_max - b.alpha_start) * static_cast<double>(i) / points;
 }
 
@@ -90,7 +94,7 @@ EquilibriumStability analyze_predicted(const CableModel<2>& model, const shootin
 
 void sweep_branch(BranchStability& branch, const SweepOptions& options,
                   const std::function<void(const std::string&)>& progress) {
-  const shooting::ShootingSolver solver;
+  const shooting::ShootingSolver solver(options.analysis.shooting);
   const CableModel<2> reference = make_model(branch.alpha_start, options.analysis);
   shooting::Equilibrium previous;
   bool has_previous = false;
@@ -154,6 +158,29 @@ std::vector<BranchStability> sweep_stability(const SweepOptions& options,
     branches.push_back(std::move(branch));
   }
   return branches;
+}
+
+EquilibriumStability analyze_mode(double alpha, int mode, const AnalysisOptions& options) {
+  if (mode == 0) return analyze_vertical(alpha, options);
+  const shooting::Equilibrium e = shooting::ShootingSolver(options.shooting).solve(alpha, mode);
+  try {
+    return analyze_equilibrium(e, options);
+  } catch (const ConvergenceError& direct) {
+    SweepOptions along;
+    along.modes = {mode};
+    along.alpha_max = alpha;
+    along.points = kContinuationPoints;
+    along.analysis = options;
+    const BranchStability branch = sweep_stability(along).front();
+    // The last sweep point is at alpha exactly; its model's alpha is omega^2 with omega = sqrt(alpha).
+    if (!branch.points.empty() && std::abs(branch.points.back().alpha - alpha) <= 1e-14 * alpha) {
+      return branch.points.back();
+    }
+    throw ConvergenceError(std::string(direct.what()) + " Continued along the branch from alpha_" +
+                           std::to_string(mode) + " in " + std::to_string(kContinuationPoints) +
+                           " steps, it failed at the last one too: " +
+                           (branch.failures.empty() ? std::string("no point converged") : branch.failures.back().reason));
+  }
 }
 
 }  // namespace helicoseir::ancf

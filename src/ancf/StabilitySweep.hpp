@@ -39,4 +39,10 @@ struct BranchStability {
 std::vector<BranchStability> sweep_stability(const SweepOptions& options,
                                              const std::function<void(const std::string&)>& progress = {});
 
+// One point of a branch (mode 0: the vertical state). Where the statics do not converge from the point's
+// own start (high modes at high alpha turn sharply within an element), the point is reached by a sweep
+// along its branch from alpha_n, each point starting from its neighbours, as the sweeps do. Throws
+// ConvergenceError with both diagnoses when that fails too.
+EquilibriumStability analyze_mode(double alpha, int mode, const AnalysisOptions& options);
+
 }  // namespace helicoseir::ancf

@@ -164,9 +164,67 @@ StaticSolution solve_static(const CableModel<Dim>& model, const Eigen::VectorXd&
       << " (relative residual " << direct.residual << " after " << direct.iterations
       << " Newton iterations); the EA continuation then failed at EA = " << failed_ea << " (after "
       << solution.ea_stages << " stages, " << o.failure << ", relative residual " << o.residual << " after "
-      << o.iterations << " iterations). Try more elements, a smaller --ea, or check that the mode exists at this alpha.";
+      << o.iterations << " iterations).";
   throw ConvergenceError(msg.str());
 }
+
+namespace {
+
+double omega_at(const CableParameters& p, double alpha) { return std::sqrt(alpha * p.gravity / p.length); }
+
+// The bordered Newton step for (q, alpha) with the free-end radius fixed: K dq + f_alpha dalpha = -r,
+// dy_free = -(y_free(q) - target), by block elimination with one factorization of K.
+template <int Dim>
+double bordered_step(const CableModel<Dim>& model, const Eigen::VectorXd& q, double target, BandedLdlt& ldlt,
+                     bool first, Eigen::VectorXd& r, Eigen::VectorXd& dq) {
+  r = model.static_residual(q);
+  // The residual is affine in alpha (the centrifugal load is alpha M P_radial q): one difference is exact.
+  const Eigen::VectorXd f_alpha = model.with_omega(omega_at(model.parameters(), model.parameters().alpha() + 1.0))
+                                      .static_residual(q) - r;
+  const Eigen::SparseMatrix<double> k = model.tangent_stiffness(q);
+  if (first) ldlt.analyzePattern(k);
+  ldlt.factorize(k);
+  if (ldlt.info() != Eigen::Success) return std::numeric_limits<double>::quiet_NaN();
+  const Eigen::VectorXd a = ldlt.solve(r), b = ldlt.solve(f_alpha);
+  const int radial = model.dof() - 2 * Dim + 1;  // the free end's radial (y) coordinate
+  const double dalpha = (q[radial] - target - a[radial]) / b[radial];
+  dq = -a - b * dalpha;
+  return dalpha;
+}
+
+}  // namespace
+
+template <int Dim>
+AmplitudeSolution solve_static_at_amplitude(const CableModel<Dim>& model, const Eigen::VectorXd& start,
+                                            double y_free, const StaticOptions& options) {
+  AmplitudeSolution out;
+  out.q = start;
+  out.alpha = model.parameters().alpha();
+  const double floor = options.round_off_factor * std::numeric_limits<double>::epsilon() *
+                       model.parameters().axial_stiffness * model.elements();
+  BandedLdlt ldlt;
+  Eigen::VectorXd r, dq;
+  for (out.iterations = 0; out.iterations < options.max_iterations; ++out.iterations) {
+    const CableModel<Dim> at = model.with_omega(omega_at(model.parameters(), out.alpha));
+    const double dalpha = bordered_step(at, out.q, y_free, ldlt, out.iterations == 0, r, dq);
+    const double scale = force_scale(at.parameters());
+    out.residual = r.lpNorm<Eigen::Infinity>() / scale;
+    if (!std::isfinite(dalpha) || !(out.alpha + dalpha > 0.0)) break;
+    if (out.residual <= std::max(options.tolerance, floor / scale) &&
+        std::abs(dalpha) <= 1e-13 * out.alpha) {
+      out.converged = true;
+      return out;
+    }
+    out.q += dq;
+    out.alpha += dalpha;
+  }
+  return out;
+}
+
+template AmplitudeSolution solve_static_at_amplitude<2>(const CableModel<2>&, const Eigen::VectorXd&, double,
+                                                        const StaticOptions&);
+template AmplitudeSolution solve_static_at_amplitude<3>(const CableModel<3>&, const Eigen::VectorXd&, double,
+                                                        const StaticOptions&);
 
 template StaticSolution solve_static<2>(const CableModel<2>&, const Eigen::VectorXd&, const StaticOptions&);
 template StaticSolution solve_static<3>(const CableModel<3>&, const Eigen::VectorXd&, const StaticOptions&);

@@ -31,4 +31,19 @@ template <int Dim>
 StaticSolution solve_static(const CableModel<Dim>& model, const Eigen::VectorXd& start,
                             const StaticOptions& options = {});
 
+// A point of the discrete branch parametrized by its free-end radius instead of alpha: Newton on (q, alpha)
+// with y_free(q) fixed. Near a branch point, where K at fixed alpha is nearly singular in the amplitude
+// direction and plain Newton falls onto the vertical state, this bordered problem stays regular. `model`
+// gives the starting alpha. Does not throw: `converged` says whether it met the statics tolerance.
+struct AmplitudeSolution {
+  Eigen::VectorXd q;
+  double alpha = 0.0;
+  int iterations = 0;
+  double residual = 0.0;   // relative, as StaticOptions::tolerance
+  bool converged = false;
+};
+template <int Dim>
+AmplitudeSolution solve_static_at_amplitude(const CableModel<Dim>& model, const Eigen::VectorXd& start,
+                                            double y_free, const StaticOptions& options = {});
+
 }  // namespace helicoseir::ancf

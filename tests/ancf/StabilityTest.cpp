@@ -101,7 +101,6 @@ TEST(Statics, FreeEndRadiusConvergesToShootingLikeOneOverEA) {
   for (double ea : {1e4, 1e5, 1e6}) {
     const EquilibriumStability r = analyze_equilibrium(e, options_with(32, ea));
     offsets.push_back(r.y_free - e.y_free);
-    EXPECT_EQ(r.y_free_shooting, e.y_free);
   }
   EXPECT_GT(offsets[0] / offsets[1], 7.0);
   EXPECT_LT(offsets[0] / offsets[1], 13.0);
@@ -235,6 +234,69 @@ TEST(Analysis, RejectsBadOptions) {
   EXPECT_THROW(analyze_vertical(2.0, options_with(0)), InputError);
   EXPECT_THROW(analyze_vertical(2.0, options_with(8, -5.0)), InputError);
   EXPECT_THROW(analyze_vertical(-1.0, options_with(8)), InputError);
+}
+
+// Just above alpha_n Newton at fixed alpha used to fall onto the vertical state and report its count n
+// for mode n. Every point from 1e-6 to 1e-3 above alpha_n must be on the discrete mode-n branch (n - 1
+// unstable directions, n - 1 sign changes) or be refused; a refusal is allowed only within 1e-5 of
+// alpha_n, where the discrete branch point (shifted by the mesh and EA by up to 1e-5 alpha_n) may lie
+// above alpha. The amplitudes obey the onset law y^2 = k (alpha - a) of the discrete branch, fitted on the
+// two outermost points, to 1%.
+TEST(Stability, JustAboveEachBranchPointTheDiscreteBranchIsFound) {
+  AnalysisOptions options = options_with(64);
+  options.shooting.accuracy = 1e-6;
+  for (int n = 1; n <= 3; ++n) {
+    const double critical = linear::critical_alpha(n);
+    std::vector<std::pair<double, double>> amplitudes;  // (alpha, y_free^2), outermost first
+    for (const double distance : {1e-3, 5e-4, 1e-4, 1e-5, 1e-6}) {
+      const double alpha = critical * (1 + distance);
+      try {
+        const EquilibriumStability r = analyze_mode(alpha, n, options);
+        EXPECT_EQ(r.modal.unstable_count, n - 1) << "mode " << n << " distance " << distance;
+        EXPECT_TRUE(r.modal.counts_agree());
+        EXPECT_EQ(r.interior_sign_changes, n - 1);
+        amplitudes.emplace_back(alpha, r.y_free * r.y_free);
+      } catch (const ConvergenceError& refused) {
+        EXPECT_LE(distance, 1e-5) << "mode " << n << ": " << refused.what();
+      }
+    }
+    ASSERT_GE(amplitudes.size(), 3u);
+    const auto [a1, y1] = amplitudes[0];
+    const auto [a2, y2] = amplitudes[1];
+    const double k = (y1 - y2) / (a1 - a2), intercept = a1 - y1 / k;
+    EXPECT_NEAR(intercept, critical, 1e-5 * critical) << "mode " << n;
+    for (std::size_t i = 2; i < amplitudes.size() && amplitudes[i].first - critical >= 1e-4 * critical; ++i) {
+      EXPECT_NEAR(amplitudes[i].second, k * (amplitudes[i].first - intercept), 1e-2 * amplitudes[i].second)
+          << "mode " << n << " alpha " << amplitudes[i].first;
+    }
+  }
+}
+
+TEST(Stability, DiscreteBranchPointConvergesToTheBesselValue) {
+  // alpha_n^h - alpha_n = m(h) - c / EA: the stretched chain is longer by O(1 / EA), which lowers alpha_n,
+  // and a coarse mesh raises it (Ritz values converge from above). The differences between EAs cancel the
+  // mesh part and must scale like 1 / EA.
+  for (int n = 1; n <= 3; ++n) {
+    const double critical = linear::critical_alpha(n);
+    const auto shift = [&](int elements, double ea) {
+      const AnalysisOptions options = options_with(elements, ea);
+      return discrete_branch_point(make_model(critical, options), n, options) - critical;
+    };
+    const double s3 = shift(32, 1e3), s4 = shift(32, 1e4), s5 = shift(32, 1e5);
+    EXPECT_LT(s3, s4) << "mode " << n;
+    EXPECT_NEAR((s3 - s4) / (s4 - s5), 10.0, 0.1) << "mode " << n;
+    EXPECT_LT(std::abs(shift(64, 1e6)), 1e-5 * critical) << "mode " << n;
+  }
+}
+
+TEST(Stability, BelowTheDiscreteBranchPointTheModeIsRefusedNotCounted) {
+  // On 6 elements mode 3's discrete branch point lies above alpha_3: between the two the continuum mode
+  // exists but the discrete one does not, and the vertical state's count must not be reported for it.
+  const AnalysisOptions options = options_with(6);
+  const double critical = linear::critical_alpha(3);
+  const double discrete = discrete_branch_point(make_model(critical, options), 3, options);
+  ASSERT_GT(discrete, critical * (1 + 1e-4));
+  EXPECT_THROW(analyze_mode(0.5 * (critical + discrete), 3, options), ConvergenceError);
 }
 
 }  // namespace
