@@ -63,12 +63,17 @@ std::string summary(const compare::Comparison& c, const CompareOptions& o) {
 
 }  // namespace
 
+std::vector<compare::DataPoint> read_checked_data(const std::string& path) {
+  std::vector<compare::DataPoint> data = compare::read_data_file(path);
+  continuation::validate(compare::settings_for(data, path));
+  return data;
+}
+
 int run_compare(const CompareOptions& o) {
-  const std::vector<compare::DataPoint> data = compare::read_data_file(o.data);
-  continuation::validate(compare::settings_for(data));
+  const std::vector<compare::DataPoint> data = read_checked_data(o.data);
   ensure_writable_directory(o.out);
   const Progress progress(o.quiet);
-  const compare::Comparison c = compare::compare(data, [&](const std::string& m) { progress.update(m); });
+  const compare::Comparison c = compare::compare(data, o.data, [&](const std::string& m) { progress.update(m); });
   progress.update("writing figures");
   write_file_atomically(std::filesystem::path(o.out) / "residuals.csv", compare::residuals_csv(c.residuals));
   output::render(o.out, diagram_figure(c.diagram, o.log_alpha, "comparison", data_overlay(data)));

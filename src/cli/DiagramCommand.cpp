@@ -1,7 +1,7 @@
 #include "cli/DiagramCommand.hpp"
 
-#include <charconv>
 #include <chrono>
+#include <limits>
 #include <iostream>
 #include <map>
 #include <sstream>
@@ -19,11 +19,6 @@ namespace {
 
 using continuation::BifurcationDiagram;
 using continuation::SpecialType;
-
-bool parse_int(std::string_view text, int& value) {
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-  return ec == std::errc() && end == text.data() + text.size() && !text.empty();
-}
 
 std::string quantities(const shooting::Equilibrium& e) {
   return format_number(e.alpha) + ',' + format_number(e.tau_free) + ',' + format_number(e.y_free);
@@ -93,15 +88,11 @@ void validate_settings(const continuation::DiagramSettings& settings, const Diag
 }  // namespace
 
 std::pair<int, int> parse_mode_range(const std::string& text) {
-  const std::string_view t(text);
-  const auto dash = t.find('-');
-  const std::string_view head = t.substr(0, dash);
-  const std::string_view tail = dash == std::string_view::npos ? head : t.substr(dash + 1);
-  int first = 0, last = 0;
-  if (!parse_int(head, first) || !parse_int(tail, last) || first < 1 || last < first) {
+  const auto range = detail::parse_integer_range(text);
+  if (!range || range->first < 1 || range->second > std::numeric_limits<int>::max()) {
     throw InputError("--modes '" + text + "' is not a valid range: give N or N-M with 1 <= N <= M");
   }
-  return {first, last};
+  return {static_cast<int>(range->first), static_cast<int>(range->second)};
 }
 
 std::string branches_csv(const BifurcationDiagram& d) {
@@ -222,22 +213,22 @@ void register_diagram(CLI::App& app, Action& action) {
   auto* cmd = app.add_subcommand("diagram",
                                  "Bifurcation diagram: vertical state, branch points, branches of the given modes "
                                  "traced by pseudo-arclength continuation, labelled points; CSV tables and figures");
-  cmd->add_option("--modes", options->modes, "modes to trace, N or N-M (default 1-5)");
+  cmd->add_option("--modes", options->modes, "modes to trace, N or N-M (default 1-5)")->check(mode_range(1, 60));
   auto* alpha_max = cmd->add_option("--alpha-max", options->alpha_max,
                                     "end of every branch, dimensionless alpha = omega^2 l / g; above alpha_M of "
                                     "the last mode, at most 1e4 (default 200)")
-                        ->check(number_in(0.0, kMaxAlpha, "alpha_M of the last mode < alpha-max <= 1e4"));
+                        ->transform(number_in(0.0, kMaxAlpha, "alpha_M of the last mode < alpha-max <= 1e4"));
   auto* omega_max = cmd->add_option("--omega-max", options->omega_max,
                                     "end of every branch as omega in rad/s (> 0), with --length, --gravity")
-                        ->check(kPositive);
+                        ->transform(kPositive);
   auto* at = cmd->add_option("--at", options->at,
                              "labelled points (UZ): comma-separated alpha values, each in (alpha_N, alpha-max]")
                  ->delimiter(',')
-                 ->check(kPositive);
+                 ->transform(kPositive);
   auto* at_omega = cmd->add_option("--at-omega", options->at_omega,
                                    "labelled points (UZ) as comma-separated omega values in rad/s (> 0)")
                        ->delimiter(',')
-                       ->check(kPositive);
+                       ->transform(kPositive);
   alpha_max->excludes(omega_max);
   at->excludes(at_omega);
   options->input.add_scale_options(cmd);

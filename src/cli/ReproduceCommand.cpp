@@ -3,6 +3,7 @@
 #include <chrono>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "cli/Commands.hpp"
@@ -152,17 +153,28 @@ std::string simulation_section(const fs::path& out) {
   return md.str();
 }
 
-std::string comparison_section(const fs::path& out, const std::string& data, bool quiet) {
-  if (!fs::exists(data)) {
-    return "## Comparison with data\n\nSkipped: the data file `" + data + "` does not exist (give `--data FILE`).\n\n";
+// The comparison data, read and checked before any work (InputError naming the file and the line): a
+// file given with --data must be valid; the shipped example, the default, is absent when the binary runs
+// away from its source tree, and the comparison is then skipped.
+std::optional<std::string> checked_comparison_data(const ReproduceOptions& o) {
+  if (!o.data && !fs::exists(HELICOSEIR_EXAMPLE_DATA)) return std::nullopt;
+  const std::string path = o.data.value_or(HELICOSEIR_EXAMPLE_DATA);
+  read_checked_data(path);
+  return path;
+}
+
+std::string comparison_section(const fs::path& out, const std::optional<std::string>& data, bool quiet) {
+  if (!data) {
+    return "## Comparison with data\n\nSkipped: the shipped example data `" + std::string(HELICOSEIR_EXAMPLE_DATA) +
+           "` is not there (give `--data FILE`).\n\n";
   }
   CompareOptions c;
-  c.data = data;
+  c.data = *data;
   c.out = (out / "comparison").string();
   c.quiet = quiet;
   const StdoutSilencer silence;
   run_stage("comparison", run_compare(c));
-  return "## Comparison with data\n\nThe model against the points of `" + fs::path(data).filename().string() +
+  return "## Comparison with data\n\nThe model against the points of `" + fs::path(*data).filename().string() +
          "` ([residuals.csv](comparison/residuals.csv)).\n\n![comparison](comparison/comparison.png)\n\n";
 }
 
@@ -172,6 +184,7 @@ std::string comparison_section(const fs::path& out, const std::string& data, boo
 int run_reproduce(const ReproduceOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   const fs::path out = o.out;
+  const std::optional<std::string> data = checked_comparison_data(o);
   ensure_writable_directory(out);
   const Progress progress(o.quiet);
   std::string report = "# helicoseir: the rotating chain of Yoo, Dmitrochenko and Pogorelov, reproduced\n\n"
@@ -187,7 +200,7 @@ int run_reproduce(const ReproduceOptions& o) {
   progress.update("simulations of the paper's Figs. 4 and 5");
   report += simulation_section(out);
   progress.update("comparison with data");
-  report += comparison_section(out, o.data, true);
+  report += comparison_section(out, data, true);
   write_file_atomically(out / "report.md", report);
   progress.finish();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -199,7 +212,7 @@ void register_reproduce(CLI::App& app, Action& action) {
   auto options = std::make_shared<ReproduceOptions>();
   auto* cmd = app.add_subcommand("reproduce", "Run the paper end to end: tables, figures and report.md in one folder");
   cmd->add_option("--out", options->out, "output folder (created if needed)");
-  cmd->add_option("--data", options->data, "comparison data CSV (default: the shipped example)");
+  cmd->add_option("--data", options->data, "comparison data CSV, checked before any work (default: the shipped example)");
   cmd->add_flag("--quiet", options->quiet, "no progress on stderr");
   cmd->callback([options, &action] { action = [options] { return run_reproduce(*options); }; });
 }

@@ -1,11 +1,12 @@
 #pragma once
+#include <optional>
 #include <string>
 
 namespace helicoseir::cli {
 
 struct ReproduceOptions {
   std::string out = "results";
-  std::string data = HELICOSEIR_EXAMPLE_DATA;  // comparison data
+  std::optional<std::string> data;  // comparison data; none: the shipped example, skipped when it is not there
   bool quiet = false;
 };
 

@@ -43,11 +43,11 @@ void register_solve(CLI::App& app, Action& action) {
   auto* cmd = app.add_subcommand("solve", "One relative equilibrium of the planar helicoseir by shooting");
   options->input.add_options(cmd);
   cmd->add_option("--mode", options->mode, "mode n >= 1 (y has n-1 sign changes); needs alpha > alpha_n")
-      ->check(integer_in(1, 1000000));
+      ->transform(integer_in(1, 1000000));
   cmd->add_flag("--json", options->json, "print one JSON object (dimensionless values, SI under \"si\")");
   cmd->add_option("--shape", options->shape_file, "write the shape as CSV: s,x,y (per l), phi (rad), tension (per mu g l)");
   cmd->add_option("--samples", options->samples, "shape points equally spaced in s, 2 to 100000")
-      ->check(integer_in(2, 100000));
+      ->transform(integer_in(2, 100000));
   cmd->callback([options, &action] { action = [options] { return run_solve(*options); }; });
 }
 

@@ -453,25 +453,26 @@ void register_stability(CLI::App& app, Action& action) {
       "K v = lambda M v (one point with --mode, or a sweep over --modes to --alpha-max)");
   o->input.add_options(cmd);
   auto* mode = cmd->add_option("--mode", o->mode, "one equilibrium: mode n >= 1, or 0 for the vertical state")
-                   ->check(integer_in(0, 50));
+                   ->transform(integer_in(0, 50));
   auto* modes =
-      cmd->add_option("--modes", o->modes, "sweep: modes 'N' or 'N-M' (the vertical state is always included)");
+      cmd->add_option("--modes", o->modes, "sweep: modes 'N' or 'N-M' (the vertical state is always included)")
+          ->check(mode_range(1, 50));
   auto* alpha_max =
       cmd->add_option("--alpha-max", o->alpha_max, "sweep: largest alpha, 0 < alpha-max <= 1e4 (default 50)")
-          ->check(number_in(0.0, kMaxAlpha, "0 < alpha-max <= 1e4"));
+          ->transform(number_in(0.0, kMaxAlpha, "0 < alpha-max <= 1e4"));
   auto* omega_max = cmd->add_option("--omega-max", o->omega_max,
                                     "sweep: largest omega in rad/s (> 0), with --length, --gravity")
-                        ->check(kPositive);
+                        ->transform(kPositive);
   alpha_max->excludes(omega_max);
   auto* points = cmd->add_option("--points", o->points, "sweep: points per branch, 1 to 10000 (default 50)")
-                     ->check(integer_in(1, 10000));
-  cmd->add_option("--elements", o->elements, "ANCF elements, 1 to 100000 (default 64; 256 above alpha = 100, where high modes turn sharply)")->check(integer_in(1, 100000));
-  cmd->add_option("--ea", o->ea, "axial stiffness EA/(mu g l), default 1e6; EA in N with --density")->check(kPositive);
+                     ->transform(integer_in(1, 10000));
+  cmd->add_option("--elements", o->elements, "ANCF elements, 1 to 100000 (default 64; 256 above alpha = 100, where high modes turn sharply)")->transform(integer_in(1, 100000));
+  cmd->add_option("--ea", o->ea, "axial stiffness EA/(mu g l), default 1e6; EA in N with --density")->transform(kPositive);
   cmd->add_option("--ei", o->ei, "bending stiffness EI/(mu g l^3), default 0; EI in N m^2 with --density")
-      ->check(number_at_least(0.0, ">= 0"));
-  cmd->add_option("--density", o->density, "linear density mu in kg/m: --ea and --ei become SI")->check(kPositive);
+      ->transform(number_at_least(0.0, ">= 0"));
+  cmd->add_option("--density", o->density, "linear density mu in kg/m: --ea and --ei become SI")->transform(kPositive);
   cmd->add_option("--eigenvalues", o->eigenvalues, "lowest eigenvalues reported, 1 to 50 (default 6)")
-      ->check(integer_in(1, 50));
+      ->transform(integer_in(1, 50));
   cmd->add_flag("--pointwise-strain", o->pointwise_strain,
                 "use the plain Green strain with exact integration (locks at high EA; for comparison)");
   auto* json =

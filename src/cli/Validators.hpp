@@ -1,43 +1,78 @@
 #pragma once
-// Validators whose messages name the value and the valid range in words a user reads once and understands
-// (CLI11's own Range and NonNegativeNumber print "Value abc not in range" or DBL_MAX in full).
+// Validators for every numeric option: the text is read by the one decimal rule of compare/DecimalText.hpp
+// (also used for data files), and every rejection names the value and the valid range in words a user
+// reads once and understands (CLI11's own Range and NonNegativeNumber print "Value abc not in range" or
+// DBL_MAX in full; CLI11 prefixes the option's name).
+//
+// Declare them with ->transform(...), not ->check(...): after the validators CLI11 converts the text
+// itself (strtoll with base 0 reads "010" as octal 8 and "0x10" as 16, strtold reads hex too), so the
+// validator replaces the accepted text by a canonical decimal spelling of the value it checked, which
+// CLI11 then reads back exactly. ->check() would hand the validator a copy and keep the original text.
 #include <CLI/CLI.hpp>
 #include <charconv>
-#include <cmath>
+#include <optional>
 #include <string>
+#include <string_view>
+#include <type_traits>
+#include <utility>
+
+#include "compare/DecimalText.hpp"
 
 namespace helicoseir::cli {
 
 namespace detail {
 
-// The whole of `text` as a finite double ("1x", "inf", "nan" and "" are not).
-inline bool parse_finite(const std::string& text, double& value) {
-  std::size_t used = 0;
-  try {
-    value = std::stod(text, &used);
-  } catch (const std::exception&) {
-    return false;
+// `value` written so that CLI11's conversion (strtoll, strtold) reads back exactly `value`: integers in
+// plain decimal; doubles with 17 significant digits, which lie closer to the double than half its ulp by
+// more than a long double's precision, so that strtold and the cast to double return it unchanged.
+template <class Number>
+std::string canonical_text(Number value) {
+  if constexpr (std::is_floating_point_v<Number>) {
+    char buffer[32];
+    const auto end = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::scientific, 16).ptr;
+    return std::string(buffer, end);
+  } else {
+    return std::to_string(value);
   }
-  return used == text.size() && std::isfinite(value);
 }
 
-// The whole of `text` as a decimal integer ("1.5", "1e3" and "" are not).
-inline bool parse_integer(const std::string& text, long long& value) {
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-  return ec == std::errc() && end == text.data() + text.size() && !text.empty();
-}
-
-// A finite number for which `valid(value)` holds; `range_text` is shown in --help and in the message.
-template <class Predicate>
-CLI::Validator number_where(Predicate valid, const std::string& range_text) {
+// A `Number` (long long or double) read by the decimal rule for which `valid(value)` holds; `kind` is "a
+// number" or "an integer", `range_text` is shown in the message and `description` in --help.
+template <class Number, class Predicate>
+CLI::Validator decimal_where(Predicate valid, const std::string& kind, const std::string& range_text,
+                             const std::string& description) {
+  // Why 1e309 or 1e-320 is out of range although it looks like a number in range.
+  const std::string representable =
+      std::is_floating_point_v<Number> ? " for a double (magnitudes 2.2e-308 to 1.8e308, or 0)" : "";
   return CLI::Validator(
-      [valid, range_text](std::string& text) -> std::string {
-        double value = 0.0;
-        if (!parse_finite(text, value)) return "'" + text + "' is not a number; valid: " + range_text;
+      [valid, kind, range_text, representable](std::string& text) -> std::string {
+        Number value{};
+        switch (parse_decimal(text, value)) {
+          case ParsedNumber::NotANumber:
+            return "'" + text + "' is not " + kind + " in decimal notation; valid: " + range_text;
+          case ParsedNumber::OutOfRange: return text + " is out of range" + representable + "; valid: " + range_text;
+          case ParsedNumber::Ok: break;
+        }
         if (!valid(value)) return text + " is out of range; valid: " + range_text;
+        text = canonical_text(value);
         return {};
       },
-      range_text);
+      description);
+}
+
+template <class Predicate>
+CLI::Validator number_where(Predicate valid, const std::string& range_text) {
+  return decimal_where<double>(valid, "a number", range_text, range_text);
+}
+
+// "N" or "N-M" with N <= M in the decimal rule (no bounds on N).
+inline std::optional<std::pair<long long, long long>> parse_integer_range(std::string_view text) {
+  const auto dash = text.find('-', 1);  // a leading '-' is the sign of N
+  long long first = 0, last = 0;
+  if (parse_decimal(text.substr(0, dash), first) != ParsedNumber::Ok) return std::nullopt;
+  if (dash == std::string_view::npos) return std::pair{first, first};
+  if (parse_decimal(text.substr(dash + 1), last) != ParsedNumber::Ok || last < first) return std::nullopt;
+  return std::pair{first, last};
 }
 
 }  // namespace detail
@@ -60,15 +95,22 @@ inline CLI::Validator number_in(double low, double high, const std::string& rang
 // An integer from `low` to `high` inclusive.
 inline CLI::Validator integer_in(long long low, long long high) {
   const std::string bounds = std::to_string(low) + " to " + std::to_string(high);
-  const std::string range_text = "an integer from " + bounds;
+  return detail::decimal_where<long long>([low, high](long long v) { return v >= low && v <= high; },
+                                          "an integer", "an integer from " + bounds, bounds);
+}
+
+// A range of modes "N" or "N-M" with low <= N <= M <= high (a string option, read by parse_mode_range).
+inline CLI::Validator mode_range(int low, int high) {
+  const std::string range_text =
+      "N or N-M with " + std::to_string(low) + " <= N <= M <= " + std::to_string(high);
   return CLI::Validator(
-      [low, high, range_text](std::string& text) -> std::string {
-        long long value = 0;
-        if (!detail::parse_integer(text, value)) return "'" + text + "' is not an integer; valid: " + range_text;
-        if (value < low || value > high) return text + " is out of range; valid: " + range_text;
+      [low, high, range_text](const std::string& text) -> std::string {
+        const auto range = detail::parse_integer_range(text);
+        if (!range) return "'" + text + "' is not a range of modes; valid: " + range_text;
+        if (range->first < low || range->second > high) return text + " is out of range; valid: " + range_text;
         return {};
       },
-      bounds);
+      range_text);
 }
 
 inline const CLI::Validator kPositive = number_above(0.0, "> 0");

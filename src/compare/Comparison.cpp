@@ -29,13 +29,14 @@ double quantity_of(const shooting::Equilibrium& e, Quantity q) {
 }
 
 // The diagram's equilibrium that models a data point: a branch point or the labelled point at its alpha.
-const shooting::Equilibrium& model_equilibrium(const continuation::BifurcationDiagram& d, const DataPoint& p) {
+const shooting::Equilibrium& model_equilibrium(const continuation::BifurcationDiagram& d, const DataPoint& p,
+                                               const std::string& name) {
   const SpecialType wanted = p.alpha ? SpecialType::Label : SpecialType::BranchPoint;
   for (const auto& s : d.special_points) {
     if (s.type == wanted && s.mode == p.mode && (!p.alpha || s.equilibrium.alpha == *p.alpha)) return s.equilibrium;
   }
-  throw ConvergenceError("line " + std::to_string(p.line) + ": the diagram has no point for mode " +
-                         std::to_string(p.mode) + "; try a tighter shooting tolerance");
+  throw ConvergenceError(name + " line " + std::to_string(p.line) + ": the diagram has no point for mode " +
+                         std::to_string(p.mode) + " at this row's alpha");
 }
 
 std::string optional_number(const std::optional<double>& v) { return v ? format_number(*v) : ""; }
@@ -50,7 +51,7 @@ std::string csv_field(const std::string& s) {
 
 }  // namespace
 
-continuation::DiagramSettings settings_for(const std::vector<DataPoint>& data) {
+continuation::DiagramSettings settings_for(const std::vector<DataPoint>& data, const std::string& name) {
   continuation::DiagramSettings s;
   s.first_mode = 1;
   s.last_mode = 1;
@@ -62,7 +63,7 @@ continuation::DiagramSettings settings_for(const std::vector<DataPoint>& data) {
     if (!(*p.alpha > critical)) {
       std::ostringstream msg;
       msg.precision(15);
-      msg << "line " << p.line << ": mode " << p.mode << " does not exist at alpha = " << *p.alpha
+      msg << name << " line " << p.line << ": mode " << p.mode << " does not exist at alpha = " << *p.alpha
           << ": it needs alpha > alpha_" << p.mode << " = " << critical;
       throw InputError(msg.str());
     }
@@ -75,12 +76,13 @@ continuation::DiagramSettings settings_for(const std::vector<DataPoint>& data) {
   return s;
 }
 
-Comparison compare(const std::vector<DataPoint>& data, const continuation::DiagramProgress& progress) {
-  Comparison c{continuation::compute_diagram(settings_for(data), progress), {}};
+Comparison compare(const std::vector<DataPoint>& data, const std::string& name,
+                   const continuation::DiagramProgress& progress) {
+  Comparison c{continuation::compute_diagram(settings_for(data, name), progress), {}};
   for (const DataPoint& p : data) {
     Residual r;
     r.data = p;
-    r.model = quantity_of(model_equilibrium(c.diagram, p), p.quantity);
+    r.model = quantity_of(model_equilibrium(c.diagram, p, name), p.quantity);
     r.residual = p.value - r.model;
     if (r.model != 0.0) r.relative = r.residual / std::abs(r.model);
     if (p.uncertainty) r.in_uncertainty = r.residual / *p.uncertainty;

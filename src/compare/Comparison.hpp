@@ -24,11 +24,14 @@ struct Comparison {
   std::vector<Residual> residuals;  // in data order
 };
 
-// The diagram settings that cover the data: modes 1 to the highest one, labels at the data's alpha values.
-// InputError (naming the line) when a mode does not exist at a row's alpha.
-continuation::DiagramSettings settings_for(const std::vector<DataPoint>& data);
+// The diagram settings that cover the data read from the file `name`: modes 1 to the highest one, labels
+// at the data's alpha values. InputError (naming the file and the line) when a mode does not exist at a
+// row's alpha.
+continuation::DiagramSettings settings_for(const std::vector<DataPoint>& data, const std::string& name);
 
-Comparison compare(const std::vector<DataPoint>& data, const continuation::DiagramProgress& progress = {});
+// The data of the file `name` (named with the line in every message) against the model.
+Comparison compare(const std::vector<DataPoint>& data, const std::string& name,
+                   const continuation::DiagramProgress& progress = {});
 
 // residuals.csv: line,source,mode,alpha,quantity,value,uncertainty,model,residual,relative_residual,
 // residual_in_uncertainty (empty fields where a value does not apply).

@@ -1,12 +1,11 @@
 #include "compare/DataFile.hpp"
 
 #include <array>
-#include <charconv>
-#include <cmath>
 #include <fstream>
 #include <sstream>
 
 #include "common/Errors.hpp"
+#include "compare/DecimalText.hpp"
 
 namespace helicoseir::compare {
 
@@ -77,19 +76,22 @@ class LineParser {
     return fields;
   }
 
+  // A number by the rule of the command line (compare/DecimalText.hpp).
   double number(const std::string& field, const char* column) const {
     double v = 0.0;
-    const auto [end, ec] = std::from_chars(field.data(), field.data() + field.size(), v);
-    if (field.empty() || ec != std::errc() || end != field.data() + field.size() || !std::isfinite(v)) {
-      fail(std::string(column) + " " + shown(field) + " is not a finite number");
+    switch (parse_decimal(field, v)) {
+      case ParsedNumber::Ok: break;
+      case ParsedNumber::NotANumber: fail(std::string(column) + " " + shown(field) + " is not a finite decimal number");
+      case ParsedNumber::OutOfRange:
+        fail(std::string(column) + " " + shown(field) +
+             " is out of range for a double (magnitudes 2.2e-308 to 1.8e308, or 0)");
     }
     return v;
   }
 
   int mode(const std::string& field) const {
     int v = 0;
-    const auto [end, ec] = std::from_chars(field.data(), field.data() + field.size(), v);
-    if (field.empty() || ec != std::errc() || end != field.data() + field.size() || v < 1 || v > kMaxDataMode) {
+    if (parse_decimal(field, v) != ParsedNumber::Ok || v < 1 || v > kMaxDataMode) {
       fail("mode " + shown(field) + " must be an integer from 1 to " + std::to_string(kMaxDataMode));
     }
     return v;
@@ -153,7 +155,7 @@ std::vector<DataPoint> parse_data(std::string_view text, const std::string& name
     std::string_view row = text.substr(0, eol);
     text.remove_prefix(eol == std::string_view::npos ? text.size() : eol + 1);
     if (!row.empty() && row.back() == '\r') row.remove_suffix(1);
-    if (row.empty() || row.front() == '#') continue;
+    if (row.find_first_not_of(" \t") == std::string_view::npos || row.front() == '#') continue;  // blank
     const LineParser parser(name, line);
     if (row.find('\0') != std::string_view::npos) parser.fail("the line contains a NUL byte");
     if (columns == 0) {

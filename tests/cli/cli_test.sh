@@ -24,6 +24,8 @@ check() {  # check NAME EXPECTED_EXIT PATTERN -- ARGS...: exit code and a patter
   fi
 }
 
+exit_code() { "$@" >/dev/null 2>&1; echo $?; }  # exit_code COMMAND...: its exit code
+
 expect() {  # expect NAME CONDITION...
   local name=$1
   shift
@@ -52,7 +54,17 @@ check "unwritable shape" 2 "cannot write" -- solve --alpha 10 --mode 1 --shape /
 # Results: JSON that parses, SI keys with SI input, CSV with a header.
 check "solve json" 0 '"y_free"' -- solve --alpha 40.8 --mode 3 --json
 check "solve si" 0 '"omega_rad_s": 12' -- solve --omega 12 --mode 2 --json
-check "critical json" 0 '"j0": 2.40482555769577' -- critical --modes 3 --json
+# The zeros of J0 as printed in Abramowitz & Stegun, Table 9.5 (the value is compared, not its spelling:
+# JSON may spell a double with more digits): j0,1 to the 15 significant digits the JSON is rounded to, the
+# next ones to 5e-15 relative, half a unit in the 15th digit (GSL's zeros are about 1e-15 off).
+"$bin" critical --modes 3 --json >"$work/critical.json" 2>/dev/null
+json_j0() { sed -n 's/^ *"j0": \([^,]*\),$/\1/p' "$work/critical.json" | sed -n "${1}p"; }
+expect "critical json j0,1 = A&S to 15 digits" test "$(printf '%.15g' "$(json_j0 1)")" = "$(printf '%.15g' 2.404825557695773)"
+for row in "1 2.404825557695773" "2 5.520078110286311" "3 8.653727912911012"; do
+  read -r n tabulated <<<"$row"
+  expect "critical json j0,$n = A&S to 5e-15" awk -v v="$(json_j0 "$n")" -v t="$tabulated" \
+    'BEGIN { d = v / t - 1; exit !(v != "" && d < 5e-15 && d > -5e-15) }'
+done
 "$bin" solve --alpha 14.7 --mode 2 --shape "$work/shape.csv" >/dev/null 2>&1
 expect "shape header" grep -qx "s,x,y,phi,tension" "$work/shape.csv"
 expect "shape rows" test "$(wc -l <"$work/shape.csv")" -eq 202
@@ -65,11 +77,11 @@ expect "json byte-identical" cmp -s "$work/a.json" "$work/b.json"
 
 # Every numeric option of critical, solve, diagram, compare and stability: non-numbers and out-of-range
 # values name the value and the valid range (no CLI11 "Value x not in range" or DBL_MAX in full).
-check "critical modes abc" 2 "'abc' is not an integer; valid: an integer from 1 to 100000" -- critical --modes abc
+check "critical modes abc" 2 "'abc' is not an integer in decimal notation; valid: an integer from 1 to 100000" -- critical --modes abc
 check "critical modes 1.5" 2 "'1.5' is not an integer" -- critical --modes 1.5
 check "critical modes too many" 2 "200000 is out of range; valid: an integer from 1 to 100000" -- critical --modes 200000
 check "critical length 0" 2 "--length: 0 is out of range; valid: > 0" -- critical --length 0
-check "critical gravity abc" 2 "--gravity: 'abc' is not a number; valid: > 0" -- critical --gravity abc
+check "critical gravity abc" 2 "--gravity: 'abc' is not a number in decimal notation; valid: > 0" -- critical --gravity abc
 check "critical unknown" 2 "--alpha" -- critical --alpha 3
 check "alpha 0" 2 "--alpha: 0 is out of range; valid: 0 < alpha <= 1e4" -- solve --alpha 0 --mode 1
 check "alpha inf" 2 "'inf' is not a number" -- solve --alpha inf --mode 1
@@ -83,14 +95,15 @@ check "samples 1" 2 "--samples: 1 is out of range; valid: an integer from 2 to 1
 check "gravity 0" 2 "--gravity: 0 is out of range" -- solve --omega 12 --gravity 0 --mode 1
 check "shape is a folder" 2 "cannot write '$work': it is a folder" -- solve --alpha 10 --mode 1 --shape "$work"
 check "shape folder missing" 2 "the folder '$work/none' does not exist" -- solve --alpha 10 --mode 1 --shape "$work/none/s.csv"
-check "diagram modes 3-1" 2 "--modes '3-1' is not a valid range: give N or N-M with 1 <= N <= M" -- diagram --modes 3-1
-check "diagram modes 0" 2 "--modes '0'" -- diagram --modes 0
-check "diagram modes 1-" 2 "--modes '1-'" -- diagram --modes 1-
-check "diagram modes > 60" 2 "modes 1-61 .*1 <= first <= last <= 60" -- diagram --modes 1-61
-check "diagram alpha-max abc" 2 "--alpha-max: 'abc' is not a number; valid: alpha_M" -- diagram --modes 1 --alpha-max abc
+check "diagram modes 3-1" 2 "--modes: '3-1' is not a range of modes; valid: N or N-M with 1 <= N <= M <= 60" -- diagram --modes 3-1
+check "diagram modes 0" 2 "--modes: 0 is out of range; valid: N or N-M" -- diagram --modes 0
+check "diagram modes 1-" 2 "--modes: '1-' is not a range of modes" -- diagram --modes 1-
+check "diagram modes > 60" 2 "--modes: 1-61 is out of range; valid: N or N-M with 1 <= N <= M <= 60" -- diagram --modes 1-61
+check "stability modes > 50" 2 "--modes: 1-51 is out of range; valid: N or N-M with 1 <= N <= M <= 50" -- stability --modes 1-51
+check "diagram alpha-max abc" 2 "--alpha-max: 'abc' is not a number in decimal notation; valid: alpha_M" -- diagram --modes 1 --alpha-max abc
 check "diagram alpha-max < alpha_M" 2 "alpha-max = 5 is out of range: mode 2 needs alpha-max in \(alpha_2 = 7.6178" -- diagram --modes 2 --alpha-max 5
 check "diagram alpha-max > 1e4" 2 "1e5 is out of range; valid: .*<= 1e4" -- diagram --modes 1 --alpha-max 1e5
-check "diagram at abc" 2 "--at: 'x' is not a number; valid: > 0" -- diagram --modes 1 --alpha-max 5 --at 2,x
+check "diagram at abc" 2 "--at: 'x' is not a number in decimal notation; valid: > 0" -- diagram --modes 1 --alpha-max 5 --at 2,x
 check "diagram at below alpha_N" 2 "labelled alpha 1 is out of range: need alpha_1 = 1.4457" -- diagram --modes 1 --alpha-max 5 --at 1
 check "diagram at above alpha-max" 2 "labelled alpha 6 is out of range.*alpha-max = 5" -- diagram --modes 1 --alpha-max 5 --at 6
 check "diagram omega-max too small" 2 "alpha-max = 0.4077.*from the rad/s input" -- diagram --modes 1 --omega-max 2
@@ -105,11 +118,11 @@ check "stability mode absent" 2 "mode 3 does not exist at alpha = 5: it needs al
 check "stability elements 0" 2 "--elements: 0 is out of range; valid: an integer from 1 to 100000" -- stability --mode 1 --alpha 5 --elements 0
 check "stability ea 0" 2 "--ea: 0 is out of range; valid: > 0" -- stability --mode 1 --alpha 5 --ea 0
 check "stability ei -1" 2 "--ei: -1 is out of range; valid: >= 0 " -- stability --mode 1 --alpha 5 --ei -1
-check "stability ei abc" 2 "--ei: 'abc' is not a number; valid: >= 0" -- stability --mode 1 --alpha 5 --ei abc
+check "stability ei abc" 2 "--ei: 'abc' is not a number in decimal notation; valid: >= 0" -- stability --mode 1 --alpha 5 --ei abc
 check "stability density 0" 2 "--density: 0 is out of range" -- stability --mode 1 --alpha 5 --density 0
 check "stability eigenvalues 51" 2 "--eigenvalues: 51 is out of range; valid: an integer from 1 to 50" -- stability --mode 1 --alpha 5 --eigenvalues 51
 check "stability points 0" 2 "--points: 0 is out of range" -- stability --modes 1 --points 0
-check "stability modes 3-1" 2 "--modes '3-1'" -- stability --modes 3-1
+check "stability modes 3-1" 2 "--modes: '3-1' is not a range of modes" -- stability --modes 3-1
 check "stability alpha-max 0" 2 "--alpha-max: 0 is out of range; valid: 0 < alpha-max <= 1e4" -- stability --modes 1 --alpha-max 0
 check "stability omega-max large" 2 "--omega-max 1000 rad/s is out of range" -- stability --modes 1 --omega-max 1000
 check "stability point and sweep" 2 "--mode excludes --modes" -- stability --mode 1 --modes 1-2
@@ -120,10 +133,102 @@ check "compare no data" 2 "--data is required" -- compare
 check "compare missing data" 2 "cannot read the data file '$work/none.csv'" -- compare --data "$work/none.csv" --out "$work/c"
 check "compare data is a folder" 2 "cannot read the data file" -- compare --data "$work" --out "$work/c"
 printf 'source,mode,alpha,quantity,value\ntest,1,5,y_free,0.8\ntest,1,abc,y_free,0.8\n' >"$work/bad.csv"
-check "compare malformed names the line" 2 "bad.csv line 3: alpha 'abc' is not a finite number" -- compare --data "$work/bad.csv" --out "$work/c"
+check "compare malformed names the line" 2 "bad.csv line 3: alpha 'abc' is not a finite decimal number" -- compare --data "$work/bad.csv" --out "$work/c"
 : >"$work/empty.csv"
 check "compare empty data" 2 "no header line" -- compare --data "$work/empty.csv" --out "$work/c"
 expect "bad input writes nothing" test ! -e "$work/c"
+printf 'source,mode,alpha,quantity,value\ntest,3,10,y_free,0.1\n' >"$work/nomode.csv"
+check "compare names the file for a mode absent at alpha" 2 "nomode.csv line 2: mode 3 does not exist at alpha = 10" -- compare --data "$work/nomode.csv" --out "$work/c"
+printf 'source,mode,alpha,quantity,value\ntest,1,5,y_free,0x10\n' >"$work/hex.csv"
+check "compare hex value" 2 "hex.csv line 2: value '0x10' is not a finite decimal number" -- compare --data "$work/hex.csv" --out "$work/c"
+printf 'source,mode,alpha,quantity,value\ntest,1,5,y_free,1e-320\n' >"$work/tiny.csv"
+check "compare subnormal value" 2 "tiny.csv line 2: value '1e-320' is out of range" -- compare --data "$work/tiny.csv" --out "$work/c"
+printf ' \nsource,mode,alpha,quantity,value\n  \t \ntest,010,20,y_free,0.8\n\t\n' >"$work/spaces.csv"
+check "compare whitespace lines are blank, 010 is mode 10" 2 "spaces.csv line 4: mode 10 does not exist at alpha = 20" -- compare --data "$work/spaces.csv" --out "$work/c"
+expect "bad data writes nothing" test ! -e "$work/c"
+
+# reproduce checks its --data before any work (the run takes about 10 s): exit 2 naming the file and the
+# line, and no output folder.
+check "reproduce missing data" 2 "cannot read the data file '$work/none.csv'" -- reproduce --data "$work/none.csv" --out "$work/rep" --quiet
+check "reproduce malformed data" 2 "bad.csv line 3: alpha 'abc'" -- reproduce --data "$work/bad.csv" --out "$work/rep" --quiet
+check "reproduce mode absent in data" 2 "nomode.csv line 2: mode 3 does not exist" -- reproduce --data "$work/nomode.csv" --out "$work/rep" --quiet
+expect "reproduce bad data is quick" test "$(exit_code timeout 3 "$bin" reproduce --data "$work/bad.csv" --out "$work/rep" --quiet)" -eq 2
+expect "reproduce bad data creates nothing" test ! -e "$work/rep"
+
+# One rule for numbers (README; compare/DecimalText.hpp): decimal only, leading zeros decimal (010 is 10),
+# an optional sign. Every numeric option of every command but simulate, fed hostile values, fails with
+# exit 2 and a message naming the option and the valid range. Each command line is valid without it.
+hostile_common=("" " " " 5" "5 " "0x10" "0x1p3" "12abc" "inf" "nan" "+-1" "++1")
+hostile_real=("${hostile_common[@]}" "1e309" "-1e309" "1e-320" "1e-400")
+hostile_integer=("${hostile_common[@]}" "1e3" "1.5" "1e309" "1e-320" "99999999999999999999")
+hostile_range=("${hostile_common[@]}" "1e3" "1.5" "1e309" "3-1" "1-" "-" "0x1-0x3")
+never="$work/never"
+real_options=(
+  "critical|--length" "critical|--gravity"
+  "solve --mode 1|--alpha" "solve --mode 1|--omega"
+  "solve --alpha 10 --mode 1|--length" "solve --alpha 10 --mode 1|--gravity"
+  "diagram --modes 1 --out $never|--alpha-max" "diagram --modes 1 --out $never|--omega-max"
+  "diagram --modes 1 --alpha-max 5 --out $never|--at" "diagram --modes 1 --alpha-max 5 --out $never|--at-omega"
+  "diagram --modes 1 --out $never|--length" "diagram --modes 1 --out $never|--gravity"
+  "stability --mode 1|--alpha" "stability --mode 1|--omega"
+  "stability --mode 1 --alpha 5|--length" "stability --mode 1 --alpha 5|--gravity"
+  "stability --mode 1 --alpha 5|--ea" "stability --mode 1 --alpha 5|--ei" "stability --mode 1 --alpha 5|--density"
+  "stability --modes 1 --out $never|--alpha-max" "stability --modes 1 --out $never|--omega-max"
+)
+integer_options=(
+  "critical|--modes" "solve --alpha 10|--mode" "solve --alpha 10 --mode 1|--samples" "stability --alpha 5|--mode"
+  "stability --mode 1 --alpha 5|--elements" "stability --mode 1 --alpha 5|--eigenvalues"
+  "stability --modes 1 --out $never|--points"
+)
+range_options=("diagram --out $never|--modes" "stability --out $never|--modes")
+feed_hostile() {  # feed_hostile KIND ENTRIES...: KIND names the array of hostile values
+  local -n values=$1
+  local kind=$1
+  shift
+  local entry option value output code base want
+  for entry in "$@"; do
+    read -ra base <<<"${entry%|*}"
+    option=${entry##*|}
+    for value in "${values[@]}"; do
+      output=$("$bin" "${base[@]}" "$option" "$value" 2>&1)
+      code=$?
+      want="valid: "
+      # Magnitudes a double cannot hold are out of range, not "not a number".
+      [ "$kind" = hostile_real ] && [[ $value == *e309 || $value == *e-320 || $value == *e-400 ]] && want="out of range.*valid: "
+      if [ "$code" -eq 2 ] && grep -qF -- "$option: " <<<"$output" && grep -q -- "$want" <<<"$output"; then
+        passed=$((passed + 1))
+      else
+        echo "FAIL hostile ${base[*]} $option '$value': exit $code: $output" | head -c 400; echo
+        failed=$((failed + 1))
+      fi
+    done
+  done
+}
+feed_hostile hostile_real "${real_options[@]}"
+feed_hostile hostile_integer "${integer_options[@]}"
+feed_hostile hostile_range "${range_options[@]}"
+expect "hostile values wrote nothing" test ! -e "$never"
+check "alpha 1e309 is out of range" 2 "--alpha: 1e309 is out of range for a double .*; valid: 0 < alpha <= 1e4" -- solve --alpha 1e309 --mode 1
+check "ei 1e-320 is out of range" 2 "--ei: 1e-320 is out of range for a double .*; valid: >= 0" -- stability --mode 1 --alpha 5 --ei 1e-320
+check "alpha hex" 2 "--alpha: '0x10' is not a number in decimal notation; valid: 0 < alpha <= 1e4" -- solve --alpha 0x10 --mode 1
+check "elements hex" 2 "--elements: '0x10' is not an integer in decimal notation; valid: an integer from 1 to 100000" -- stability --mode 1 --alpha 5 --elements 0x10
+check "elements 1e3" 2 "--elements: '1e3' is not an integer in decimal notation; valid: an integer from 1 to 100000" -- stability --mode 1 --alpha 5 --elements 1e3
+check "mode 12abc" 2 "--mode: '12abc' is not an integer in decimal notation; valid: an integer from 1 to 1000000" -- solve --alpha 10 --mode 12abc
+check "alpha -0" 2 "--alpha: -0 is out of range; valid: 0 < alpha <= 1e4" -- solve --alpha -0 --mode 1
+# Accepted spellings are read as written (CLI11 alone would read 010 as octal 8).
+expect "critical modes 010 is ten rows" test "$("$bin" critical --modes 010 2>&1 | grep -c '^[0-9]')" -eq 10
+expect "critical modes +5 is five rows" test "$("$bin" critical --modes +5 2>&1 | grep -c '^[0-9]')" -eq 5
+check "solve mode 010 is mode 10" 0 '"mode": 10,' -- solve --alpha 300 --mode 010 --json
+check "solve alpha 010.5" 0 '"alpha": 10.5,' -- solve --alpha 010.5 --mode 1 --json
+"$bin" solve --alpha 10 --mode 1 --samples 010 --shape "$work/s10.csv" >/dev/null 2>&1
+expect "solve samples 010 is ten points" test "$(grep -c '^[0-9]' "$work/s10.csv")" -eq 10
+check "stability elements 010 is 10" 0 '"elements": 10,' -- stability --mode 1 --alpha 5 --elements 010 --json
+check "stability mode -0 is the vertical state" 0 '"mode": 0,' -- stability --mode -0 --alpha 5 --elements 8 --json
+"$bin" stability --modes 1 --alpha-max 5 --points 010 --elements 8 --out "$work/p10" --quiet >/dev/null 2>&1
+expect "stability points 010 is ten points" test "$(grep -c '^1,' "$work/p10/stability.csv")" -eq 10
+"$bin" diagram --modes 08-09 --alpha-max 200 --out "$work/m89" --quiet >/dev/null 2>&1
+expect "diagram modes 08-09" test "$(tail -n +2 "$work/m89/branches.csv" | cut -d, -f1 | sort -un | tr '\n' ' ')" = "0 8 9 "
+
 
 # Help with units; the version.
 check "critical help units" 0 "m/s\^2" -- critical --help
@@ -137,13 +242,20 @@ check "stability mesh as given" 0 '"elements": 32,' -- stability --mode 2 --alph
 check "compare help format" 0 "source,mode,alpha,quantity,value" -- compare --help
 
 # An unwritable --out fails before any work (these jobs take about 1 s and 6 s) and creates nothing.
-exit_code() { "$@" >/dev/null 2>&1; echo $?; }
 expect "diagram unwritable out is quick" test "$(exit_code timeout 0.5 "$bin" diagram --modes 1-20 --alpha-max 1e4 --out /proc/x)" -eq 2
 expect "stability unwritable out is quick" test "$(exit_code timeout 3 "$bin" stability --modes 1-3 --alpha-max 100 --points 2000 --out /proc/x)" -eq 2
 printf 'source,mode,alpha,quantity,value,uncertainty\ntest,1,5,y_free,0.8,0.01\ntest,2,,alpha_critical,7.6,0.1\n' >"$work/good.csv"
 check "compare unwritable out" 2 "--out '/proc/x' is not a folder" -- compare --data "$work/good.csv" --out /proc/x
 check "diagram out is a file" 2 "is not a folder that can be created" -- diagram --modes 1 --alpha-max 5 --out /dev/null
-expect "unwritable out creates nothing" test ! -e /proc/x
+# An --out (or --shape) below a regular file cannot be created: each command refuses it and creates or
+# changes nothing in the folder around it.
+printf 'keep\n' >"$work/plain"
+before=$(cd "$work" && find . | sort && md5sum plain)
+check "diagram out below a file" 2 "plain/out" -- diagram --modes 1 --alpha-max 5 --out "$work/plain/out"
+check "stability out below a file" 2 "plain/out" -- stability --modes 1 --alpha-max 5 --points 2 --out "$work/plain/out"
+check "compare out below a file" 2 "plain/out" -- compare --data "$work/good.csv" --out "$work/plain/out"
+check "solve shape below a file" 2 "plain/s.csv" -- solve --alpha 10 --mode 1 --shape "$work/plain/s.csv"
+expect "unwritable out creates nothing" test "$(cd "$work" && find . | sort && md5sum plain)" = "$before"
 
 # Numerical failure: exit 3 with a diagnosis and what to try.
 check "stability not converged" 3 "did not converge.*residual.*Try more elements" -- stability --mode 5 --alpha 200 --elements 8

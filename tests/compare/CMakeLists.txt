@@ -1,4 +1,4 @@
-helicoseir_add_test(test_compare DataFileTest.cpp ComparisonTest.cpp
+helicoseir_add_test(test_compare DataFileTest.cpp ComparisonTest.cpp ValidatorsTest.cpp
   ${PROJECT_SOURCE_DIR}/src/cli/CompareCommand.cpp ${PROJECT_SOURCE_DIR}/src/cli/DiagramCommand.cpp
   ${PROJECT_SOURCE_DIR}/src/cli/PhysicalInput.cpp)
 target_link_libraries(test_compare PRIVATE CLI11::CLI11)

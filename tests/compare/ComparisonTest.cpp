@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <unistd.h>
 
 #include "cli/CompareCommand.hpp"
@@ -18,12 +19,41 @@ namespace {
 TEST(Comparison, ShippedExampleMatchesTheBesselCriticalValues) {
   const auto data = read_data_file(std::filesystem::path(HELICOSEIR_SOURCE_DIR) / "analysis/data/example-comparison.csv");
   ASSERT_EQ(data.size(), 5u);
-  const Comparison c = compare(data);
+  const Comparison c = compare(data, "example.csv");
   for (const Residual& r : c.residuals) {
     EXPECT_EQ(r.data.quantity, Quantity::AlphaCritical);
     ASSERT_TRUE(r.relative);
     EXPECT_LT(std::abs(*r.relative), 1e-10) << "line " << r.data.line;
-    EXPECT_DOUBLE_EQ(r.residual, r.data.value - r.model);
+  }
+}
+
+// Data placed at known distances from critical values computed here from the zeros of J0 as printed in
+// Abramowitz & Stegun, Table 9.5: the residuals, relative residuals and residuals in units of the
+// uncertainty are then known without the comparison's own arithmetic.
+TEST(Comparison, ResidualsOfDataAtKnownOffsetsFromTheTabulatedCriticalValues) {
+  struct Row {
+    int mode;
+    double j0;  // A&S Table 9.5
+    double offset;
+    double uncertainty;
+  };
+  const Row rows[] = {{1, 2.404825557695773, 0.01, 0.005}, {2, 5.520078110286311, -0.5, 0.25},
+                      {3, 8.653727912911012, 0.125, 1.0}};
+  std::ostringstream text;
+  text.precision(17);
+  text << "source,mode,alpha,quantity,value,uncertainty\n";
+  for (const Row& r : rows) {
+    text << "A&S," << r.mode << ",,alpha_critical," << r.j0 * r.j0 / 4 + r.offset << ',' << r.uncertainty << '\n';
+  }
+  const Comparison c = compare(parse_data(text.str(), "offsets.csv"), "offsets.csv");
+  ASSERT_EQ(c.residuals.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) {
+    const Row& r = rows[i];
+    const double alpha_n = r.j0 * r.j0 / 4;
+    EXPECT_NEAR(c.residuals[i].model, alpha_n, 1e-12 * alpha_n) << "mode " << r.mode;
+    EXPECT_NEAR(c.residuals[i].residual, r.offset, 1e-11) << "mode " << r.mode;
+    EXPECT_NEAR(*c.residuals[i].relative, r.offset / alpha_n, 1e-11) << "mode " << r.mode;
+    EXPECT_NEAR(*c.residuals[i].in_uncertainty, r.offset / r.uncertainty, 1e-10) << "mode " << r.mode;
   }
 }
 
@@ -31,16 +61,18 @@ TEST(Comparison, ModelValuesAreTheShootingSolutionsAtTheDataAlpha) {
   const shooting::ShootingSolver solver;
   const shooting::Equilibrium e2 = solver.solve(14.7, 2, 2);
   const shooting::Equilibrium e3 = solver.solve(40.8, 3, 2);
-  const std::string text = "source,mode,alpha,quantity,value,uncertainty\n"
-                           "test,2,14.7,y_free,0.3,0.01\n"
-                           "test,3,40.8,phi_top_deg,30,\n"
-                           "test,3,40.8,x_free,0.7,0.1\n";
-  const Comparison c = compare(parse_data(text, "t.csv"));
+  std::ostringstream text;
+  text.precision(17);
+  text << "source,mode,alpha,quantity,value,uncertainty\n"
+       << "test,2,14.7,y_free," << e2.y_free + 0.02 << ",0.01\n"
+       << "test,3,40.8,phi_top_deg,30,\n"
+       << "test,3,40.8,x_free,0.7,0.1\n";
+  const Comparison c = compare(parse_data(text.str(), "t.csv"), "t.csv");
   ASSERT_EQ(c.residuals.size(), 3u);
   EXPECT_LT(std::abs(c.residuals[0].model / e2.y_free - 1.0), 1e-10);
   EXPECT_LT(std::abs(c.residuals[1].model / e3.phi_top_deg - 1.0), 1e-10);
   EXPECT_LT(std::abs(c.residuals[2].model / e3.x_free - 1.0), 1e-10);
-  EXPECT_NEAR(*c.residuals[0].in_uncertainty, (0.3 - e2.y_free) / 0.01, 1e-8);
+  EXPECT_NEAR(*c.residuals[0].in_uncertainty, 2.0, 1e-8);  // the row lies 0.02 = 2 uncertainties above
   EXPECT_FALSE(c.residuals[1].in_uncertainty);
   const std::string csv = residuals_csv(c.residuals);
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
@@ -48,13 +80,14 @@ TEST(Comparison, ModelValuesAreTheShootingSolutionsAtTheDataAlpha) {
             "residual_in_uncertainty");
 }
 
-TEST(Comparison, ModeThatDoesNotExistAtTheAlphaIsAnInputErrorNamingTheLine) {
+TEST(Comparison, ModeThatDoesNotExistAtTheAlphaIsAnInputErrorNamingTheFileAndTheLine) {
   const std::string text = "source,mode,alpha,quantity,value\ntest,1,2,y_free,0.7\ntest,3,10,y_free,0.1\n";
   try {
-    compare(parse_data(text, "t.csv"));
+    compare(parse_data(text, "t.csv"), "t.csv");
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("line 3: mode 3 does not exist at alpha = 10"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("t.csv line 3: mode 3 does not exist at alpha = 10"), std::string::npos)
+        << e.what();
   }
 }
 

@@ -6,6 +6,7 @@
 
 #include "common/Errors.hpp"
 #include "compare/DataFile.hpp"
+#include "compare/DecimalText.hpp"
 
 namespace helicoseir::compare {
 namespace {
@@ -74,6 +75,62 @@ TEST(DataFile, MalformedRowsNameTheLineAndTheField) {
   expect_error("\"A,1,2,y_free,0.5,", "not closed");
   expect_error("\"A\"x,1,2,y_free,0.5,", "quoted field must be followed");
   expect_error("A\"B,1,2,y_free,0.5,", "quote inside an unquoted field");
+}
+
+// The command line's rule (compare/DecimalText.hpp) in data files: decimal only, leading zeros decimal,
+// no hex, and magnitudes a double cannot hold are out of range.
+TEST(DataFile, NumbersFollowTheDecimalRuleOfTheCommandLine) {
+  expect_error("A,0x10,2,y_free,0.5,", "mode '0x10'");
+  expect_error("A,1,0x10,y_free,0.5,", "alpha '0x10' is not a finite decimal number");
+  expect_error("A,1,2,y_free,0x1p-2,", "value '0x1p-2' is not a finite decimal number");
+  expect_error("A,1,2,y_free,1e309,", "value '1e309' is out of range for a double");
+  expect_error("A,1,2,y_free,1e-320,", "value '1e-320' is out of range for a double");
+  expect_error("A,1,2,y_free,0.5,1e-320", "uncertainty '1e-320' is out of range");
+  expect_error("A,1,2,y_free,+-1,", "value '+-1'");
+  expect_error("A,1 ,2,y_free,0.5,", "mode '1 '");
+  const auto points = parse_data("source,mode,alpha,quantity,value\nA,010,+20.5,y_free,-0\n", "d.csv");
+  ASSERT_EQ(points.size(), 1u);
+  EXPECT_EQ(points[0].mode, 10);
+  EXPECT_EQ(*points[0].alpha, 20.5);
+  EXPECT_EQ(points[0].value, 0.0);
+}
+
+TEST(DataFile, WhitespaceOnlyLinesAreBlank) {
+  const auto points = parse_data("  \nsource,mode,alpha,quantity,value\n \t \r\nA,1,2,t_top,0.6\n\t\n", "d.csv");
+  ASSERT_EQ(points.size(), 1u);
+  EXPECT_EQ(points[0].line, 4);
+}
+
+// The rule itself, on the values that other parsers read differently (strtol base 0: 010 is 8, 0x10 is
+// 16; strtod: 0x10 is 16, " 5" is 5, 1e309 is inf, 1e-320 a subnormal).
+TEST(DecimalText, OneRuleForIntegersAndRealNumbers) {
+  long long i = -1;
+  EXPECT_EQ(parse_decimal("010", i), ParsedNumber::Ok);
+  EXPECT_EQ(i, 10);
+  EXPECT_EQ(parse_decimal("+5", i), ParsedNumber::Ok);
+  EXPECT_EQ(i, 5);
+  EXPECT_EQ(parse_decimal("-0", i), ParsedNumber::Ok);
+  EXPECT_EQ(i, 0);
+  for (const char* bad : {"", " ", " 5", "5 ", "0x10", "1e3", "12abc", "1.5", "+", "+-5", "++5", "-"}) {
+    EXPECT_EQ(parse_decimal(bad, i), ParsedNumber::NotANumber) << "'" << bad << "'";
+  }
+  EXPECT_EQ(parse_decimal("99999999999999999999", i), ParsedNumber::OutOfRange);
+  int small = 0;
+  EXPECT_EQ(parse_decimal("3000000000", small), ParsedNumber::OutOfRange);
+  double d = -1;
+  EXPECT_EQ(parse_decimal("010", d), ParsedNumber::Ok);
+  EXPECT_EQ(d, 10.0);
+  EXPECT_EQ(parse_decimal("+2.5e-3", d), ParsedNumber::Ok);
+  EXPECT_EQ(d, 0.0025);
+  EXPECT_EQ(parse_decimal("2.2250738585072014e-308", d), ParsedNumber::Ok);  // the smallest normal double
+  EXPECT_EQ(parse_decimal("0e-999", d), ParsedNumber::Ok);
+  EXPECT_EQ(d, 0.0);
+  for (const char* bad : {"", " ", " 5", "0x10", "0x1p3", "inf", "-inf", "nan", "infinity", "1e", "12abc", "1,5"}) {
+    EXPECT_EQ(parse_decimal(bad, d), ParsedNumber::NotANumber) << "'" << bad << "'";
+  }
+  for (const char* big_or_tiny : {"1e309", "-1e309", "1e-320", "-1e-320", "1e-400", "2e-308"}) {
+    EXPECT_EQ(parse_decimal(big_or_tiny, d), ParsedNumber::OutOfRange) << big_or_tiny;
+  }
 }
 
 TEST(DataFile, HeaderAndEmptyFiles) {
