@@ -1,12 +1,31 @@
 // helicoseir: continuation and bifurcation analysis of the rotating heavy chain.
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <iostream>
 
 #include "cli/Commands.hpp"
 #include "common/Errors.hpp"
 #include "output/Figure.hpp"
 
-int main(int argc, char** argv) {
-  using namespace helicoseir;
+namespace {
+
+using namespace helicoseir;
+
+// Results that never reached stdout (a full disk, a closed descriptor) must not pass for success: flush
+// the stream and the C stdio buffer beneath it, and report a failure of either.
+int with_stdout_checked(int code) {
+  errno = 0;
+  const bool flushed = static_cast<bool>(std::cout.flush());
+  const bool written = std::fflush(stdout) == 0 && !std::ferror(stdout);
+  if (flushed && written) return code;
+  const int error = errno;
+  std::cerr << "helicoseir: cannot write to standard output: "
+            << (error != 0 ? std::strerror(error) : "an earlier write failed") << '\n';
+  return code == 0 ? kExitInputError : code;
+}
+
+int run(int argc, char** argv) {
   CLI::App app{"helicoseir: equilibria, bifurcations, stability and dynamics of the rotating heavy chain "
                "(Yoo, Dmitrochenko, Pogorelov). Dimensionless alpha = omega^2 l / g or SI input."};
   app.set_version_flag("--version", std::string("helicoseir ") + HELICOSEIR_VERSION);
@@ -45,3 +64,7 @@ int main(int argc, char** argv) {
     return kExitConvergenceError;
   }
 }
+
+}  // namespace
+
+int main(int argc, char** argv) { return with_stdout_checked(run(argc, argv)); }

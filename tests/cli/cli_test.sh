@@ -229,6 +229,31 @@ expect "stability points 010 is ten points" test "$(grep -c '^1,' "$work/p10/sta
 "$bin" diagram --modes 08-09 --alpha-max 200 --out "$work/m89" --quiet >/dev/null 2>&1
 expect "diagram modes 08-09" test "$(tail -n +2 "$work/m89/branches.csv" | cut -d, -f1 | sort -un | tr '\n' ' ')" = "0 8 9 "
 
+# Results that cannot be written are a failure, not a success: exit 2 and the reason on stderr.
+unwritable_stdout() {  # unwritable_stdout NAME TARGET ARGS...: TARGET a file or 'closed'
+  local name=$1 target=$2
+  shift 2
+  local message code
+  if [ "$target" = closed ]; then message=$("$bin" "$@" 2>&1 >&-); else message=$("$bin" "$@" 2>&1 >"$target"); fi
+  code=$?
+  if [ "$code" -eq 2 ] && grep -q "^helicoseir: cannot write to standard output: " <<<"$message"; then
+    passed=$((passed + 1))
+  else
+    echo "FAIL $name: exit $code: $message" | head -c 400; echo
+    failed=$((failed + 1))
+  fi
+}
+for target in /dev/full closed; do
+  [ "$target" = closed ] || [ -w "$target" ] || continue
+  unwritable_stdout "critical 1000 to $target" "$target" critical --modes 1000
+  unwritable_stdout "critical to $target" "$target" critical --modes 3
+  unwritable_stdout "solve to $target" "$target" solve --alpha 10 --mode 1
+  unwritable_stdout "stability json to $target" "$target" stability --mode 1 --alpha 5 --elements 8 --json
+  unwritable_stdout "help to $target" "$target" critical --help
+done
+if [ -w /dev/full ]; then
+  expect "stdout full names the reason" grep -q "No space left on device" <<<"$("$bin" solve --alpha 10 --mode 1 2>&1 >/dev/full)"
+fi
 
 # Help with units; the version.
 check "critical help units" 0 "m/s\^2" -- critical --help
