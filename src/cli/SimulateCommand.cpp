@@ -1,5 +1,6 @@
 #include "cli/SimulateCommand.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
@@ -18,13 +19,43 @@ namespace helicoseir::cli {
 
 namespace {
 namespace fs = std::filesystem;
-constexpr int kPointsPerElement = 4;  // centerline resolution in the CSV and figures
+constexpr int kPointsPerElement = 4;       // centerline resolution in the CSV and figures
+constexpr double kSampleInterval = 0.01;   // s between history samples
+constexpr double kGifInterval = 0.02;      // s between animation frames
+constexpr std::size_t kMaxOverlaid = 201;  // positions in frames.png (10 s at the default 0.05 s)
+constexpr std::size_t kMaxGifFrames = 501; // frames of animation.gif (10 s at 0.02 s)
+// EA / (mu g l): below 10 the chain stretches by more than a tenth; above 1e9 the static Newton solve
+// stalls in round-off (1.3e10 failed) and the step shrinks (1.3e16 took 2 million steps per second).
+constexpr double kMinStiffness = 10.0, kMaxStiffness = 1e9;
+constexpr const char* kStiffnessRange = "10 to 1e9";
+
+// A finite number in the closed interval [low, high]; Validators.hpp has the open and half-open kinds only.
+CLI::Validator number_from_to(double low, double high, const std::string& range_text) {
+  return detail::number_where([low, high](double v) { return v >= low && v <= high; }, range_text);
+}
+
+void check_stiffness(const SimulateOptions& o) {
+  const double ratio = o.ea / (o.density * o.input.scales.gravity * o.input.scales.length);
+  if (ratio >= kMinStiffness && ratio <= kMaxStiffness) return;
+  throw InputError("--ea " + format_number(o.ea) + " N with --density " + format_number(o.density) + " kg/m, l = " +
+                   format_number(o.input.scales.length) + " m and g = " + format_number(o.input.scales.gravity) +
+                   " m/s^2 give EA / (mu g l) = " + format_number(ratio, 3) + "; valid: " + kStiffnessRange +
+                   " (the paper's steel chain: 1.3e5)");
+}
+
+void check_work(const SimulateOptions& o, const dynamics::ChainSimulationOptions& r) {
+  const dynamics::WorkEstimate work = dynamics::estimate_work(r);
+  if (work.affordable) return;
+  throw InputError("--time " + format_number(o.time) + " s with --elements " + std::to_string(o.elements) +
+                   " needs at least " + std::to_string(work.minimal_steps) + " steps (one per " +
+                   format_number(r.control.max_step) + " s at the largest) of " + std::to_string(o.elements) +
+                   " elements; valid: steps x elements <= " + format_number(0.5 * r.limits.max_element_steps, 3) +
+                   ": shorten --time or use fewer --elements");
+}
 
 dynamics::ChainSimulationOptions run_options(const SimulateOptions& o) {
   const double alpha = o.input.resolved_alpha();
-  if (o.elements < 2 || o.elements > 2000) {
-    throw InputError("--elements " + std::to_string(o.elements) + " is out of range; valid: 2 to 2000");
-  }
+  check_stiffness(o);
   dynamics::ChainSimulationOptions r;
   r.cable = {.length = o.input.scales.length, .density = o.density, .axial_stiffness = o.ea,
              .bending_stiffness = 0.0, .gravity = o.input.scales.gravity,
@@ -35,7 +66,8 @@ dynamics::ChainSimulationOptions run_options(const SimulateOptions& o) {
   r.damping = o.damping;
   r.duration = o.time;
   r.perturbation = o.perturb;
-  r.sample_interval = std::min(0.01, o.time);
+  r.sample_interval = kSampleInterval;
+  check_work(o, r);
   dynamics::validate(r);
   return r;
 }
@@ -44,32 +76,55 @@ nlohmann::ordered_json number_or_null(double v) {
   return std::isfinite(v) ? nlohmann::ordered_json(round_significant(v)) : nlohmann::ordered_json(nullptr);
 }
 
-std::string history_csv(const dynamics::ChainSimulation& r, const ancf::CableModel<2>& model) {
+std::string history_csv(const dynamics::ChainSimulation& r) {
   std::ostringstream out;
   out << "t_s,x_free_m,y_free_m,energy_J,unstable_amplitude\n";
   for (const auto& s : r.samples) {
-    out << format_number(s.t) << ',' << format_number(model.free_end_position(s.q)[0]) << ','
-        << format_number(s.y_free) << ',' << format_number(s.energy) << ',' << format_number(s.unstable_amplitude)
-        << '\n';
+    out << format_number(s.t) << ',' << format_number(s.x_free) << ',' << format_number(s.y_free) << ','
+        << format_number(s.energy) << ',' << format_number(s.unstable_amplitude) << '\n';
   }
   return out.str();
 }
 
-// Centerline of every sample whose index is a multiple of `every`; two blank lines end each sample, so that
-// gnuplot sees one data set per time (`index k`).
+// Centerline of every `every`-th kept configuration; two blank lines end each, so that gnuplot sees one
+// data set per time (`index k`).
 std::string centerline_csv(const dynamics::ChainSimulation& r, const ancf::CableModel<2>& model, std::size_t every) {
   std::ostringstream out;
   out << "t_s,p_m,x_m,y_m\n";
   const double dp = model.element_length() / kPointsPerElement;
-  for (std::size_t k = 0; k < r.samples.size(); k += every) {
-    const auto points = model.centerline(r.samples[k].q, kPointsPerElement);
+  for (std::size_t k = 0; k < r.configurations.size(); k += every) {
+    const auto& c = r.configurations[k];
+    const auto points = model.centerline(c.q, kPointsPerElement);
     for (std::size_t i = 0; i < points.size(); ++i) {
-      out << format_number(r.samples[k].t) << ',' << format_number(dp * static_cast<double>(i)) << ','
+      out << format_number(c.t) << ',' << format_number(dp * static_cast<double>(i)) << ','
           << format_number(points[i][0]) << ',' << format_number(points[i][1]) << '\n';
     }
     out << "\n\n";
   }
   return out.str();
+}
+
+// A file that shows every `every`-th kept configuration: the stride and, when it is coarser than asked
+// for, a note on stderr saying so (the limits keep files and memory bounded on long runs).
+struct Thinned {
+  std::size_t every = 1;
+  std::size_t frames = 0;
+  double interval = 0.0;  // s between the frames shown
+};
+
+Thinned thin(const dynamics::ChainSimulation& r, const std::string& file, double wanted_interval, std::size_t limit) {
+  const double kept_interval = kSampleInterval * static_cast<double>(r.configuration_stride);
+  const std::size_t kept = r.configurations.size();
+  Thinned t;
+  t.every = dynamics::thinning_stride(kept, wanted_interval / kept_interval, limit);
+  t.frames = dynamics::thinned_count(kept, t.every);
+  t.interval = kept_interval * static_cast<double>(t.every);
+  const double asked = kSampleInterval * std::max(1.0, std::round(wanted_interval / kSampleInterval));
+  if (t.frames > 1 && t.interval > asked * (1.0 + 1e-9)) {
+    std::cerr << "helicoseir: note: " << file << " shows " << t.frames << " positions " << format_number(t.interval, 3)
+              << " s apart, not " << format_number(asked, 3) << " s: the limit is " << limit << " positions\n";
+  }
+  return t;
 }
 
 std::string title(const SimulateOptions& o, const dynamics::ChainSimulationOptions& run) {
@@ -194,25 +249,27 @@ int run_simulate(const SimulateOptions& o) {
   const fs::path dir(o.out);
   ensure_writable_directory(dir);
   const Progress progress(o.quiet);
-  const dynamics::ChainSimulation r = dynamics::simulate_chain(run, [&](double t) {
-    progress.update("simulate: t = " + format_number(t, 3) + " of " + format_number(o.time, 3) + " s");
+  const dynamics::WorkEstimate work = dynamics::estimate_work(run);
+  const std::string cap = std::to_string(work.step_cap);
+  const dynamics::ChainSimulation r = dynamics::simulate_chain(run, [&](double t, long steps) {
+    progress.update("simulate: t = " + format_number(t, 3) + " of " + format_number(o.time, 3) + " s, " +
+                    std::to_string(steps) + " steps (cap " + cap + ")");
   });
   progress.finish();
   const ancf::CableModel<2> model(run.cable, run.elements);
 
   const nlohmann::ordered_json summary = simulation_summary(o, run, r);
   write_file_atomically(dir / "summary.json", dump(summary));
-  write_file_atomically(dir / "trajectory.csv", centerline_csv(r, model, 1));
+  const Thinned trajectory = thin(r, "trajectory.csv", kSampleInterval, work.max_configurations);
+  write_file_atomically(dir / "trajectory.csv", centerline_csv(r, model, trajectory.every));
   const std::string caption = title(o, run);
-  const auto every = static_cast<std::size_t>(std::max(1.0, std::round(o.frame_interval / run.sample_interval)));
-  output::render(dir, {frames_figure(centerline_csv(r, model, every), caption),
-                       history_figure(history_csv(r, model), caption, r.y_free_mode1)});
+  const Thinned frames = thin(r, "frames.png", o.frame_interval, kMaxOverlaid);
+  output::render(dir, {frames_figure(centerline_csv(r, model, frames.every), caption),
+                       history_figure(history_csv(r), caption, r.y_free_mode1)});
   if (o.gif) {
-    const auto gif_every = static_cast<std::size_t>(std::max(1.0, std::round(0.02 / run.sample_interval)));
+    const Thinned gif = thin(r, "animation.gif", kGifInterval, kMaxGifFrames);
     output::render_animation(dir,
-                             animation_figure(centerline_csv(r, model, gif_every),
-                                              (r.samples.size() + gif_every - 1) / gif_every,
-                                              static_cast<double>(gif_every) * run.sample_interval, caption,
+                             animation_figure(centerline_csv(r, model, gif.every), gif.frames, gif.interval, caption,
                                               1.05 * run.cable.length),
                              5);
   }
@@ -224,21 +281,34 @@ void register_simulate(CLI::App& app, Action& action) {
   auto o = std::make_shared<SimulateOptions>();
   auto* cmd = app.add_subcommand("simulate",
                                  "Damped rotating-frame dynamics of the ANCF chain from an equilibrium form (paper "
-                                 "Figs. 4 and 5): frames, history, trajectory CSV, summary.json");
+                                 "Figs. 4 and 5): frames, history, trajectory CSV, summary.json. History every "
+                                 "0.01 s; trajectory.csv every 0.01 s up to 50000 nodes in all (1515 positions of "
+                                 "32 elements), evenly thinned beyond; a run needing more than 5e6 steps x "
+                                 "elements is refused, one taking more than 10000 + 20000 T steps (at most 1e7 / "
+                                 "elements) stops with exit 3");
   o->input.add_options(cmd);
-  cmd->add_option("--mode", o->mode, "start form n >= 1; needs alpha > alpha_n")->check(CLI::Range(1, 1000));
-  cmd->add_option("--time", o->time, "simulated time T in s (> 0)")->check(kPositive)->required();
-  cmd->add_option("--damping", o->damping, "Rayleigh damping gamma in 1/s (>= 0; default 10 as in the paper)");
-  cmd->add_option("--elements", o->elements, "ANCF elements, 2 to 2000 (default 32)");
+  cmd->add_option("--mode", o->mode, "start form n, 1 to 1000 (default 2); needs alpha > alpha_n")
+      ->transform(integer_in(1, 1000));
+  cmd->add_option("--time", o->time, "simulated time T in s, 0.01 to 1000 (required)")
+      ->transform(number_from_to(0.01, 1000.0, "0.01 to 1000 s"))
+      ->required();
+  cmd->add_option("--damping", o->damping, "Rayleigh damping gamma in 1/s, 0 to 1000 (default 10 as in the paper)")
+      ->transform(number_from_to(0.0, 1000.0, "0 to 1000 1/s"));
+  cmd->add_option("--elements", o->elements, "ANCF elements, 2 to 2000 (default 32)")->transform(integer_in(2, 2000));
   cmd->add_option("--perturb", o->perturb,
                   "start at the discrete equilibrium displaced by EPS * l along the most unstable eigenvector "
-                  "(max |y| = 1), |EPS| <= 0.5; 0 (default): the paper's start, the shooting shape");
-  cmd->add_option("--density", o->density, "linear density mu in kg/m (> 0; default 0.0785: steel, A = 1e-5 m^2)")
-      ->check(kPositive);
-  cmd->add_option("--ea", o->ea, "axial stiffness EA in N (> 0; default 1e5: E = 1e10 Pa, A = 1e-5 m^2)")
-      ->check(kPositive);
-  cmd->add_option("--frame-interval", o->frame_interval, "s between the overlaid positions in frames.png (> 0)")
-      ->check(kPositive);
+                  "(max |y| = 1), -0.5 to 0.5; 0 (default): the paper's start, the shooting shape")
+      ->transform(number_from_to(-0.5, 0.5, "-0.5 to 0.5 (a fraction of l)"));
+  cmd->add_option("--density", o->density,
+                  "linear density mu in kg/m, 1e-6 to 1e6 (default 0.0785: steel, A = 1e-5 m^2); "
+                  "EA / (mu g l) must lie in " + std::string(kStiffnessRange))
+      ->transform(number_from_to(1e-6, 1e6, "1e-6 to 1e6 kg/m"));
+  cmd->add_option("--ea", o->ea, "axial stiffness EA in N, 1e-3 to 1e12 (default 1e5: E = 1e10 Pa, A = 1e-5 m^2)")
+      ->transform(number_from_to(1e-3, 1e12, "1e-3 to 1e12 N"));
+  cmd->add_option("--frame-interval", o->frame_interval,
+                  "s between the overlaid positions in frames.png, 0.01 to 1000 (default 0.05; at most 201 "
+                  "positions, a longer run shows them farther apart)")
+      ->transform(number_from_to(0.01, 1000.0, "0.01 to 1000 s"));
   cmd->add_flag("!--no-gif", o->gif, "skip animation.gif");
   cmd->add_option("--out", o->out, "output folder (created if needed; default ./simulation)");
   cmd->add_flag("--quiet", o->quiet, "no progress on stderr");

@@ -1,5 +1,6 @@
 #include "dynamics/Simulation.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -8,6 +9,7 @@
 #include "ancf/ModalStability.hpp"
 #include "ancf/StaticSolver.hpp"
 #include "common/Errors.hpp"
+#include "common/Format.hpp"
 #include "dynamics/RotatingChain.hpp"
 #include "shooting/ShootingSolver.hpp"
 
@@ -46,13 +48,29 @@ UnstableDirection lowest_mode(const ancf::CableModel<2>& model, const Vector& q)
   return d;
 }
 
+[[noreturn]] void stop_at_step_cap(const ChainSimulationOptions& o, const WorkEstimate& work, double t) {
+  const ancf::CableParameters& c = o.cable;
+  std::ostringstream m;
+  m << "time integration stopped at its hard cap of " << work.step_cap << " steps, at t = " << format_number(t, 6)
+    << " of " << format_number(o.duration, 6) << " (a mean step of "
+    << format_number(t / static_cast<double>(work.step_cap), 3) << "; the cap is " << o.limits.base_steps << " + "
+    << format_number(o.limits.steps_per_time) << " per unit of time, at most "
+    << format_number(o.limits.max_element_steps) << " / elements): the motion needs smaller steps than the cap "
+    << "allows (time unit sqrt(l/g) = " << format_number(std::sqrt(c.length / c.gravity), 3)
+    << ", EA / (mu g l) = " << format_number(c.axial_stiffness / (c.density * c.gravity * c.length), 3)
+    << "); shorten the time span, or use fewer elements, a less stiff or a longer chain";
+  throw ConvergenceError(m.str());
+}
+
 }  // namespace
 
 void validate(const ChainSimulationOptions& o) {
   const auto reject = [](const std::string& what) { throw InputError(what); };
   std::ostringstream m;  // at most one message: each branch throws
-  if (!(o.duration > 0.0) || !std::isfinite(o.duration)) {
-    m << "duration = " << o.duration << " is out of range: it must be > 0";
+  // Shorter than the smallest step, the step's mass term c M ~ M / h^2 overflows (1e-300 gave a NaN).
+  if (!(o.duration >= o.control.min_step) || !std::isfinite(o.duration)) {
+    m << "duration = " << o.duration << " is out of range: it must be finite and >= the smallest step "
+      << o.control.min_step;
     reject(m.str());
   }
   if (!(o.sample_interval > 0.0) || !(o.sample_interval <= o.duration)) {
@@ -68,7 +86,53 @@ void validate(const ChainSimulationOptions& o) {
     m << "perturbation = " << o.perturbation << " is out of range: |EPS| <= 0.5 (a fraction of the length)";
     reject(m.str());
   }
+  if (o.duration / o.sample_interval > o.limits.max_samples) {
+    m << "duration / sample interval = " << o.duration / o.sample_interval << " samples is too many: at most "
+      << o.limits.max_samples;
+    reject(m.str());
+  }
+  const WorkEstimate work = estimate_work(o);
+  if (!work.affordable) {
+    m << "the run needs at least " << work.minimal_steps << " steps (duration " << format_number(o.duration)
+      << " / largest step " << format_number(o.control.max_step) << ") of " << o.elements
+      << " elements, more than half of " << format_number(o.limits.max_element_steps)
+      << " steps x elements: shorten the duration or use fewer elements";
+    reject(m.str());
+  }
 }
+
+WorkEstimate estimate_work(const ChainSimulationOptions& o) {
+  const WorkLimits& limits = o.limits;
+  // Doubles first: the options may ask for more than any integer holds; the casts come after the clamps.
+  const double samples = std::floor(std::min(o.duration / o.sample_interval, limits.max_samples) + 1e-9) + 1.0;
+  const double minimal_steps = std::ceil(std::min(o.duration / o.control.max_step, limits.max_element_steps));
+  const double elements = std::max(1, o.elements);
+  const double cap = std::min(static_cast<double>(limits.base_steps) + limits.steps_per_time * o.duration,
+                              limits.max_element_steps / elements);
+  const double configurations_allowed = std::max(2.0, std::floor(limits.max_configuration_nodes / (elements + 1.0)));
+  const double sizes = static_cast<double>(std::numeric_limits<std::size_t>::max());
+
+  WorkEstimate w;
+  w.samples = static_cast<std::size_t>(samples);
+  w.minimal_steps = std::max(1L, static_cast<long>(minimal_steps));
+  w.step_cap = std::max(1L, static_cast<long>(cap));
+  w.max_configurations = static_cast<std::size_t>(std::min(configurations_allowed, sizes));
+  w.configuration_stride = thinning_stride(w.samples, 1.0, w.max_configurations);
+  w.configurations = thinned_count(w.samples, w.configuration_stride);
+  w.affordable = static_cast<double>(w.minimal_steps) * elements <= 0.5 * limits.max_element_steps;
+  return w;
+}
+
+std::size_t thinning_stride(std::size_t count, double wanted, std::size_t limit) {
+  if (count == 0) return 1;
+  const std::size_t fewest = count <= limit ? 1 : (count - 1) / limit + 1;
+  // A stride of `count` or more keeps the first item only: clamping there keeps the cast defined.
+  const double rounded = std::max(1.0, std::round(wanted));
+  const std::size_t asked = rounded < static_cast<double>(count) ? static_cast<std::size_t>(rounded) : count;
+  return std::max(fewest, asked);
+}
+
+std::size_t thinned_count(std::size_t count, std::size_t stride) { return count == 0 ? 0 : (count - 1) / stride + 1; }
 
 ancf::CableParameters paper_chain(double omega) {
   constexpr double kYoungModulus = 1e10, kSteelDensity = 7850.0, kArea = 1e-5;
@@ -127,15 +191,26 @@ ChainSimulation simulate_chain(const ChainSimulationOptions& o, const ProgressCa
   State state = stepper.initial_state(0.0, q0, Vector::Zero(model.dof()));
   result.setup_seconds = seconds_since(setup_start);
 
+  const WorkEstimate work = estimate_work(o);
+  result.configuration_stride = work.configuration_stride;
+  result.samples.reserve(work.samples);
+  result.configurations.reserve(work.configurations);
   const SparseMatrix& mass = model.mass();
   const Vector projector = (direction.scale / l) * (mass * direction.m_normalized);
   UniformSampler sampler(0.0, o.sample_interval, [&](const State& s) {
-    result.samples.push_back({s.t, s.q, total_energy(system, s), free_end_radius(model, s.q),
-                              projector.dot(s.q - result.start_equilibrium)});
-    if (progress) progress(s.t);
+    if (result.samples.size() % work.configuration_stride == 0) result.configurations.push_back({s.t, s.q});
+    const ancf::CableModel<2>::Point end = model.free_end_position(s.q);
+    result.samples.push_back(
+        {s.t, total_energy(system, s), end[0], end[1], projector.dot(s.q - result.start_equilibrium)});
   });
+  long steps = -1;  // the observer sees the start state first
   const Clock::time_point integration_start = Clock::now();
-  result.stats = integrate_adaptive(stepper, state, o.duration, o.control, [&](const State& s) { sampler(s); });
+  result.stats = integrate_adaptive(stepper, state, o.duration, o.control, [&](const State& s) {
+    sampler(s);
+    ++steps;
+    if (steps >= work.step_cap && s.t < o.duration) stop_at_step_cap(o, work, s.t);
+    if (progress && steps % kProgressSteps == 0) progress(s.t, steps);
+  });
   result.wall_seconds = seconds_since(integration_start);
 
   result.final_mode = shape_mode(model, state.q);

@@ -4,6 +4,7 @@
 // run needs is derived here: the start shape from the configuration equation (shooting), the discrete
 // equilibria of the start form and of the first form (static Newton), and the start form's most unstable
 // direction with its linear growth rate.
+#include <cstddef>
 #include <functional>
 #include <vector>
 
@@ -11,6 +12,20 @@
 #include "dynamics/Integrator.hpp"
 
 namespace helicoseir::dynamics {
+
+// Bounds that keep every run finite in time and memory whatever the options. A run needs at least
+// duration / control.max_step steps; the whip-like runaway of a high form takes far more (form 3 of the
+// paper 19x the minimum, form 5 at alpha = 200 on 128 elements 156x), so the hard cap allows a generous
+// rate, and the product with the elements bounds the cost (one step is linear in the elements).
+struct WorkLimits {
+  long base_steps = 10'000;
+  double steps_per_time = 20'000.0;  // per unit of time: a mean step of 5e-5 s in SI
+  double max_element_steps = 1e7;    // steps x elements; about a minute at 32 elements on a 2-core machine
+  // Chain configurations kept for the trajectory and the figures, counted in nodes (4 coordinates each):
+  // 1515 configurations of 32 elements, 24 of 2000; the history samples keep scalars only.
+  double max_configuration_nodes = 50'000.0;
+  double max_samples = 1e6;  // history samples: duration / sample interval
+};
 
 struct ChainSimulationOptions {
   ancf::CableParameters cable;  // consistent units; the time unit follows from them (s in SI)
@@ -28,18 +43,39 @@ struct ChainSimulationOptions {
   GeneralizedAlphaOptions stepper{.rho_infinity = 0.3, .newton_tolerance = 1e-8};
   StepControl control{.initial_step = 1e-4, .max_step = 0.02, .relative_tolerance = 1e-4,
                       .absolute_tolerance = 1e-7};
+  WorkLimits limits;
+};
+
+// The size of a run, known before it starts.
+struct WorkEstimate {
+  std::size_t samples = 0;              // sample times 0, dt, 2 dt, ... up to the duration
+  long minimal_steps = 0;               // duration / control.max_step, rounded up
+  long step_cap = 0;                    // accepted steps after which the run stops (ConvergenceError)
+  std::size_t configuration_stride = 1; // the configuration of every k-th sample is kept
+  std::size_t configurations = 0;       // configurations kept
+  std::size_t max_configurations = 0;   // the limit from limits.max_configuration_nodes
+  // The minimal work (minimal_steps x elements) is at most half of limits.max_element_steps: the other
+  // half leaves room for the small steps of a runaway before the cap stops it.
+  bool affordable = false;
 };
 
 struct ChainSample {
   double t = 0.0;
-  Vector q;
   double energy = 0.0;              // rotating-frame energy, kinetic + potential
+  double x_free = 0.0;              // free-end depth below the top
   double y_free = 0.0;              // signed free-end radius
   double unstable_amplitude = 0.0;  // displacement from the start equilibrium along the unstable mode, / l
 };
 
+struct ChainConfiguration {
+  double t = 0.0;
+  Vector q;
+};
+
 struct ChainSimulation {
-  std::vector<ChainSample> samples;
+  std::vector<ChainSample> samples;                // every sample time
+  std::vector<ChainConfiguration> configurations;  // every configuration_stride-th sample time
+  std::size_t configuration_stride = 1;
   IntegrationStats stats;
   double wall_seconds = 0.0;        // time integration only
   double setup_seconds = 0.0;       // shooting, statics and eigen-solve
@@ -63,13 +99,24 @@ struct ChainSimulation {
 ancf::CableParameters paper_chain(double omega);
 ChainSimulationOptions paper_case(int mode);
 
-using ProgressCallback = std::function<void(double t)>;
+// Called after every kProgressSteps accepted steps with the time reached and the steps so far.
+using ProgressCallback = std::function<void(double t, long steps)>;
+inline constexpr long kProgressSteps = 20;
 
-// InputError naming the first option out of range (duration, sample interval, damping, perturbation).
+// InputError naming the first option out of range (duration, sample interval, damping, perturbation, the
+// minimal work).
 void validate(const ChainSimulationOptions& options);
 
+WorkEstimate estimate_work(const ChainSimulationOptions& options);
+
+// The smallest stride, at least `wanted` (rounded; any size, also beyond an integer's range), such that every
+// stride-th of `count` items, the first included, number at most `limit` (>= 1).
+std::size_t thinning_stride(std::size_t count, double wanted, std::size_t limit);
+// How many items of `count` every stride-th keeps, the first included.
+std::size_t thinned_count(std::size_t count, std::size_t stride);
+
 // Throws InputError when the mode does not exist at the cable's alpha, ConvergenceError when statics,
-// eigen-solver or time integration fail.
+// eigen-solver or time integration fail or the run reaches the step cap.
 ChainSimulation simulate_chain(const ChainSimulationOptions& options, const ProgressCallback& progress = {});
 
 // Form `mode` of the configuration equation (shooting) at the model's alpha, on the model's nodes.

@@ -10,3 +10,7 @@ if(NOT HELICOSEIR_SANITIZE)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}/analysis/example-consumer)
   set_tests_properties(cli.install_and_find_package PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
 endif()
+
+# simulate with hostile input: ranges, refused work, bounded files, the step cap.
+add_test(NAME cli.simulate_bounds COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/simulate_test.sh $<TARGET_FILE:helicoseir>)
+set_tests_properties(cli.simulate_bounds PROPERTIES TIMEOUT 600)

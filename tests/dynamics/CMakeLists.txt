@@ -1,1 +1,1 @@
-helicoseir_add_test(test_dynamics GeneralizedAlphaTest.cpp RotatingChainTest.cpp)
+helicoseir_add_test(test_dynamics GeneralizedAlphaTest.cpp RotatingChainTest.cpp WorkEstimateTest.cpp)

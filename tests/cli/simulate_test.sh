@@ -1,0 +1,103 @@
+#!/usr/bin/env bash
+# Usage: simulate_test.sh PATH/TO/helicoseir. `simulate` as a hostile user meets it (issue 15, items 5, 11
+# and 12): every bad value is exit 2 naming the option, the value and the range; no run is unbounded in
+# time or size. Every command runs under `timeout`, so one that hangs again fails instead of blocking.
+# Prints one line per failed check and 'N passed, M failed'.
+set -u
+bin=$1
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+passed=0
+failed=0
+limit=120  # s per command: generous for the sanitizer build; the hostile ones used to run for ever
+
+check() {  # check NAME EXPECTED_EXIT PATTERN -- ARGS...: exit code and a pattern in stderr+stdout
+  local name=$1 expected=$2 pattern=$3
+  shift 4
+  local output code
+  output=$(timeout "$limit" "$bin" "$@" 2>&1)
+  code=$?
+  if [ "$code" -ne "$expected" ]; then
+    echo "FAIL $name: exit $code, expected $expected: $output" | head -c 600; echo
+    failed=$((failed + 1))
+  elif [ -n "$pattern" ] && ! grep -qE -- "$pattern" <<<"$output"; then
+    echo "FAIL $name: output lacks /$pattern/: $output" | head -c 600; echo
+    failed=$((failed + 1))
+  else
+    passed=$((passed + 1))
+  fi
+}
+
+expect() {  # expect NAME CONDITION...
+  local name=$1
+  shift
+  if "$@"; then passed=$((passed + 1)); else echo "FAIL $name"; failed=$((failed + 1)); fi
+}
+
+frames_in() {  # frames_in FILE: number of distinct times in a centerline CSV
+  tail -n +2 "$1" | cut -d, -f1 | grep -v '^$' | uniq | wc -l
+}
+
+sim=(simulate --omega 12 --mode 2 --no-gif --no-figures --quiet --out "$work/sim")
+
+# Item 5: an empty value was read as 0 (undamped, unperturbed) with exit 0.
+check "damping empty" 2 "--damping: '' is not a number.*valid: 0 to 1000 1/s" -- "${sim[@]}" --time 1 --damping ''
+check "perturb empty" 2 "--perturb: '' is not a number.*valid: -0.5 to 0.5" -- "${sim[@]}" --time 1 --perturb ''
+check "time empty" 2 "--time: '' is not a number.*valid: 0.01 to 1000 s" -- "${sim[@]}" --time ''
+check "damping abc" 2 "--damping: 'abc' is not a number" -- "${sim[@]}" --time 1 --damping abc
+check "damping negative" 2 "--damping: -1 is out of range; valid: 0 to 1000 1/s" -- "${sim[@]}" --time 1 --damping -1
+check "damping too large" 2 "--damping: 1e4 is out of range" -- "${sim[@]}" --time 1 --damping 1e4
+check "perturb too large" 2 "--perturb: 0.6 is out of range; valid: -0.5 to 0.5" -- "${sim[@]}" --time 1 --perturb 0.6
+check "perturb hex" 2 "--perturb: '0x1p-4' is not a number" -- "${sim[@]}" --time 1 --perturb 0x1p-4
+check "elements empty" 2 "--elements: '' is not an integer.*2 to 2000" -- "${sim[@]}" --time 1 --elements ''
+check "elements 1e3" 2 "--elements: '1e3' is not an integer" -- "${sim[@]}" --time 1 --elements 1e3
+check "elements 1" 2 "--elements: 1 is out of range; valid: an integer from 2 to 2000" -- "${sim[@]}" --time 1 --elements 1
+check "mode 0" 2 "--mode: 0 is out of range" -- "${sim[@]}" --time 1 --mode 0
+check "density empty" 2 "--density: '' is not a number.*1e-6 to 1e6 kg/m" -- "${sim[@]}" --time 1 --density ''
+check "ea empty" 2 "--ea: '' is not a number.*1e-3 to 1e12 N" -- "${sim[@]}" --time 1 --ea ''
+check "frame interval empty" 2 "--frame-interval: '' is not a number.*0.01 to 1000 s" -- "${sim[@]}" --time 1 --frame-interval ''
+check "frame interval 0" 2 "--frame-interval: 0 is out of range" -- "${sim[@]}" --time 1 --frame-interval 0
+expect "nothing written on bad input" test ! -e "$work/sim/summary.json"
+
+# Item 11: runs that never ended (or took minutes) are refused before any work.
+check "frame interval 1e300" 2 "--frame-interval: 1e300 is out of range; valid: 0.01 to 1000 s" -- "${sim[@]}" --time 1 --frame-interval 1e300
+check "time 1e8" 2 "--time: 1e8 is out of range; valid: 0.01 to 1000 s" -- "${sim[@]}" --time 1e8
+check "time 1e309" 2 "--time: 1e309 is out of range" -- "${sim[@]}" --time 1e309
+check "density 1e-12" 2 "--density: 1e-12 is out of range; valid: 1e-6 to 1e6 kg/m" -- "${sim[@]}" --time 1 --density 1e-12
+check "stiffness ratio too high" 2 "--ea 100000 N with --density 1e-06 kg/m.*EA / \(mu g l\) = 1.02e\+10; valid: 10 to 1e9" -- "${sim[@]}" --time 1 --density 1e-6
+check "stiffness ratio too low" 2 "EA / \(mu g l\) = 1.3; valid: 10 to 1e9" -- "${sim[@]}" --time 1 --density 7850
+check "work too large" 2 "--time 1000 s with --elements 2000 needs at least 50000 steps.*valid: steps x elements <= 5e\+06" -- "${sim[@]}" --time 1000 --elements 2000
+expect "nothing written on refused work" test ! -e "$work/sim/summary.json"
+# Item 12: a NaN in Newton.
+check "time 1e-300" 2 "--time: 1e-300 is out of range; valid: 0.01 to 1000 s" -- "${sim[@]}" --time 1e-300
+check "time below the minimum" 2 "--time: 0.001 is out of range" -- "${sim[@]}" --time 0.001
+
+# The ranges are stated in --help, with units.
+check "help time" 0 "0.01 to 1000 \(required\)" -- simulate --help
+check "help damping" 0 "gamma in 1/s, 0 to 1000" -- simulate --help
+check "help stiffness" 0 "EA / \(mu g l\) must lie in 10 to 1e9" -- simulate --help
+
+# The shortest run and a frame interval beyond the run: one frame, exit 0.
+check "time 0.01" 0 '"time_s": 0.01' -- "${sim[@]}" --time 0.01
+check "one frame" 0 '"final_mode"' -- simulate --omega 12 --mode 2 --no-gif --quiet --out "$work/one" --time 0.5 --frame-interval 1000
+expect "one frame in frames.csv" test "$(frames_in "$work/one/frames.csv")" -eq 1
+expect "trajectory every 0.01 s" test "$(frames_in "$work/one/trajectory.csv")" -eq 51
+
+# The default run keeps every sample (the paper's files are unchanged by the bounds).
+check "default 3 s" 0 '"steps": 484' -- "${sim[@]}" --time 3
+expect "3 s: 301 trajectory frames" test "$(frames_in "$work/sim/trajectory.csv")" -eq 301
+
+# --time 100 wrote a 68 MB trajectory.csv: now at most 1515 positions of 32 elements, below 12 MB, with a
+# note; the history keeps every 0.01 s.
+check "time 100" 0 "note: trajectory.csv shows 1429 positions 0.07 s apart" -- simulate --omega 12 --mode 2 --no-gif --no-figures --out "$work/long" --time 100
+expect "100 s: trajectory below 12 MB" test "$(stat -c %s "$work/long/trajectory.csv")" -lt 12000000
+expect "100 s: 1429 trajectory frames" test "$(frames_in "$work/long/trajectory.csv")" -eq 1429
+expect "100 s: at most 201 overlaid frames" test "$(frames_in "$work/long/frames.csv")" -le 201
+expect "100 s: history every 0.01 s" test "$(wc -l <"$work/long/history.csv")" -eq 10002
+
+# A run that needs far smaller steps than estimated (a 1e-8 m chain: time unit 3e-5 s) stops at the hard
+# cap with exit 3 and says why, instead of running for hours.
+check "step cap" 3 "hard cap of 12000 steps.*time unit sqrt\(l/g\) = 3.19e-05" -- simulate --alpha 14.7 --mode 2 --no-gif --no-figures --quiet --out "$work/cap" --time 0.1 --length 1e-8 --ea 1e-3 --elements 8
+
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]
