@@ -283,7 +283,7 @@ check "solve shape below a file" 2 "plain/s.csv" -- solve --alpha 10 --mode 1 --
 expect "unwritable out creates nothing" test "$(cd "$work" && find . | sort && md5sum plain)" = "$before"
 
 # Numerical failure: exit 3 with a diagnosis and what to try.
-check "stability not converged" 3 "did not converge.*residual.*Try more elements" -- stability --mode 5 --alpha 200 --elements 8
+check "stability not converged" 3 "did not converge.*residual.*more elements \(--elements\)" -- stability --mode 5 --alpha 200 --elements 8
 
 # SI and dimensionless input give the same results (l = g = 1 makes alpha = omega^2 exact).
 "$bin" diagram --modes 1-2 --alpha-max 16 --at 9 --out "$work/da" --quiet >/dev/null 2>&1
@@ -336,7 +336,7 @@ expect "interrupted run leaves no temporary" test -z "$(find "$work/d1" -name '.
 # simulate: bad input is refused before any integration.
 check "simulate mode absent" 2 "alpha_3 = 18.72175169767" -- simulate --omega 12 --mode 3 --time 1 --out "$work/sim"
 check "simulate time <= 0" 2 "--time" -- simulate --omega 12 --mode 2 --time -1 --out "$work/sim"
-check "simulate elements" 2 "--elements 1 is out of range" -- simulate --omega 12 --mode 2 --time 1 --elements 1 --out "$work/sim"
+check "simulate elements" 2 "--elements:? 1 is out of range" -- simulate --omega 12 --mode 2 --time 1 --elements 1 --out "$work/sim"
 check "simulate damping" 2 "damping" -- simulate --omega 12 --mode 2 --time 1 --damping -1 --out "$work/sim"
 check "simulate unwritable out" 2 "/proc/x" -- simulate --omega 12 --mode 2 --time 1 --out /proc/x
 check "simulate no time" 2 "--time" -- simulate --omega 12 --mode 2 --out "$work/sim"
