@@ -57,7 +57,12 @@ void check_tensions(const CableModel<2>& model, const Eigen::VectorXd& q,
     max_error = std::max(max_error, std::abs(tensions[g] - continuum_tension(shape, s[g])));
   }
   out.max_tension_error = max_error / max_continuum;
-  if (out.max_tension_error > options.tension_tolerance) {
+  // With bending stiffness the flexible continuum's tension is no reference (shear carries part of the
+  // load): only spurious compression remains a sign of locking.
+  const bool deviates = options.bending_stiffness > 0.0
+                            ? out.min_tension < -options.tension_tolerance * max_continuum
+                            : out.max_tension_error > options.tension_tolerance;
+  if (deviates) {
     out.warnings.push_back("locking suspected: quadrature-point tensions differ from the continuum tension by up to " +
                            format_number(out.max_tension_error, 4) + " of its maximum (min tension " +
                            format_number(out.min_tension, 4) +
@@ -193,7 +198,7 @@ DiscreteOnset discrete_onset(const CableModel<2>& model, const shooting::Equilib
         << " point is alpha_" << e.mode << "^h = " << discrete << " (the continuum alpha_" << e.mode << " = "
         << critical << ", shifted by the mesh and the extensibility EA); choose alpha above alpha_" << e.mode
         << "^h, or more elements and a higher EA to move it toward alpha_" << e.mode;
-    throw ConvergenceError(msg.str());
+    throw DiscreteModeAbsent(msg.str());
   }
   return {true, discrete, std::sqrt((e.alpha - discrete) / (e.alpha - critical))};
 }
@@ -281,6 +286,54 @@ void warn_if_onset_shifted(EquilibriumStability& out, double discrete_branch_poi
 
 }  // namespace
 
+namespace {
+
+CableModel<2> with_bending(const CableModel<2>& model, double ei) {
+  CableParameters p = model.parameters();
+  p.bending_stiffness = ei;
+  return CableModel<2>(p, model.elements(), model.discretization());
+}
+
+// The continuum seed has no bending stiffness, and a stiff cable's equilibrium lies far from it. Starting
+// from the EI = 0 discrete equilibrium, EI is raised tenfold per stage from 1e-4 of the target (a failed
+// stage is retried with the square root of its factor), each stage from the last one, until the target
+// EI. Throws ConvergenceError naming the largest EI reached: bending stiffness raises the branch points,
+// so past some EI the mode may not exist at this alpha at all.
+Eigen::VectorXd continue_in_bending(const CableModel<2>& model, const shooting::Equilibrium& e,
+                                    const AnalysisOptions& options) {
+  AnalysisOptions flexible = options;
+  flexible.bending_stiffness = 0.0;
+  const double target = options.bending_stiffness;
+  Eigen::VectorXd q = analyze_equilibrium(with_bending(model, 0.0), e, flexible).q;
+  double reached = 0.0, factor = 10.0;
+  double ei = 1e-4 * target;
+  while (reached < target) {
+    try {
+      const CableModel<2> stiffer = with_bending(model, ei);
+      Eigen::VectorXd next = solve_static(stiffer, q, options.statics).q;
+      if (nodal_sign_changes(stiffer, next) != e.mode - 1) throw ConvergenceError("left the branch");
+      q = std::move(next);
+      reached = ei;
+      ei = std::min(target, ei * factor);
+    } catch (const ConvergenceError&) {
+      factor = std::sqrt(factor);
+      if (factor < 1.05) {
+        std::ostringstream msg;
+        msg.precision(4);
+        msg << "the mode-" << e.mode << " equilibrium at alpha = " << e.alpha << " was followed from EI = 0 to EI = "
+            << reached << " (mu g l^3) but not to EI = " << ei << " and beyond: bending stiffness raises the"
+            << " branch points, so at EI = " << target << " the mode may not exist at this alpha (try a smaller"
+            << " --ei or a larger alpha)";
+        throw DiscreteModeAbsent(msg.str());
+      }
+      ei = std::min(target, (reached > 0.0 ? reached : 1e-4 * target / 10.0) * factor);
+    }
+  }
+  return q;
+}
+
+}  // namespace
+
 EquilibriumStability analyze_equilibrium(const CableModel<2>& model, const shooting::Equilibrium& e,
                                          const AnalysisOptions& options) {
   const DiscreteOnset onset = discrete_onset(model, e, options);
@@ -302,6 +355,9 @@ EquilibriumStability analyze_equilibrium(const CableModel<2>& model, const shoot
       return analyze(model, model.from_equilibrium(fine, true, CableModel<2>::Slopes::Arc), e.shape, e.mode,
                      e.y_free, options, expected);
     } catch (const ConvergenceError& arc) {
+      if (options.bending_stiffness > 0.0) {
+        return analyze(model, continue_in_bending(model, e, options), e.shape, e.mode, e.y_free, options, 0.0);
+      }
       throw ConvergenceError(std::string(plain.what()) + " From the arc start (slopes kept on each element's arc): " +
                              arc.what() + statics_advice(e, model.elements()));
     }

@@ -12,9 +12,17 @@
 #include "ancf/CableModel.hpp"
 #include "ancf/ModalStability.hpp"
 #include "ancf/StaticSolver.hpp"
+#include "common/Errors.hpp"
 #include "shooting/ShootingSolver.hpp"
 
 namespace helicoseir::ancf {
+
+// The discrete mode does not exist at this alpha: below the discrete branch point, or at a bending stiffness
+// that has moved the branch point above alpha. No start or continuation along the branch can help.
+class DiscreteModeAbsent : public ConvergenceError {
+ public:
+  using ConvergenceError::ConvergenceError;
+};
 
 inline shooting::ShootingOptions seed_shooting_options() {
   shooting::ShootingOptions o;

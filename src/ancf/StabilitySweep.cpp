@@ -165,6 +165,8 @@ EquilibriumStability analyze_mode(double alpha, int mode, const AnalysisOptions&
   const shooting::Equilibrium e = shooting::ShootingSolver(options.shooting).solve(alpha, mode);
   try {
     return analyze_equilibrium(e, options);
+  } catch (const DiscreteModeAbsent&) {
+    throw;
   } catch (const ConvergenceError& direct) {
     SweepOptions along;
     along.modes = {mode};

@@ -299,5 +299,21 @@ TEST(Stability, BelowTheDiscreteBranchPointTheModeIsRefusedNotCounted) {
   EXPECT_THROW(analyze_mode(0.5 * (critical + discrete), 3, options), ConvergenceError);
 }
 
+// Bending stiffness raises the branch points: at alpha = 14.7 the vertical state loses its second
+// unstable direction between EI = 0.02 and 0.03, so mode 2 exists at EI = 0.02 (reached by continuation in
+// EI from the flexible chain) and not at EI = 16, which is refused as absent rather than as a failure.
+TEST(Stability, BendingStiffnessIsReachedByContinuationOrTheModeIsAbsent) {
+  AnalysisOptions options = options_with(64);
+  options.bending_stiffness = 0.02;
+  EXPECT_EQ(analyze_vertical(14.7, options).modal.unstable_count, 2);
+  const EquilibriumStability stiff = analyze_mode(14.7, 2, options);
+  EXPECT_EQ(stiff.interior_sign_changes, 1);
+  EXPECT_TRUE(stiff.modal.counts_agree());
+  options.bending_stiffness = 0.03;
+  EXPECT_EQ(analyze_vertical(14.7, options).modal.unstable_count, 1);
+  options.bending_stiffness = 16.0;
+  EXPECT_THROW(analyze_mode(14.7, 2, options), DiscreteModeAbsent);
+}
+
 }  // namespace
 }  // namespace helicoseir::ancf
