@@ -331,6 +331,17 @@ typename CableModel<Dim>::Vector CableModel<Dim>::vertical_state() const {
 }
 
 template <int Dim>
+typename CableModel<Dim>::Vector CableModel<Dim>::radially_scaled(const Vector& q, double factor) const {
+  // The free coordinates are the top slope, then position and slope of each node: Dim components each,
+  // the axial (x) one first.
+  Vector scaled = q;
+  for (int i = 0; i < dof_; ++i) {
+    if (i % Dim != 0) scaled[i] *= factor;
+  }
+  return scaled;
+}
+
+template <int Dim>
 typename CableModel<Dim>::Point CableModel<Dim>::free_end_position(const Vector& q) const {
   return q.template segment<Dim>(dof_ - kNodeCoordinates);
 }

@@ -87,6 +87,9 @@ class CableModel {
   Vector from_equilibrium(const shooting::Equilibrium& e, bool prestretch = true, Slopes slopes = Slopes::Unit) const;
   // The straight vertical chain (the trivial equilibrium's shape), pre-stretched by its tension.
   Vector vertical_state() const;
+  // q with its radial components (y, and z in space, of every position and slope) multiplied by `factor`:
+  // a small-amplitude shape rescaled, its axial part (the stretch) untouched.
+  Vector radially_scaled(const Vector& q, double factor) const;
 
   Point free_end_position(const Vector& q) const;
   // Positions along the chain, `points_per_element` per element plus the free end.

@@ -203,12 +203,6 @@ DiscreteOnset discrete_onset(const CableModel<2>& model, const shooting::Equilib
   return {true, discrete, std::sqrt((e.alpha - discrete) / (e.alpha - critical))};
 }
 
-// The shooting shape's departure from the vertical state scaled to the discrete branch's amplitude.
-Eigen::VectorXd scaled_start(const CableModel<2>& model, const Eigen::VectorXd& start, double ratio) {
-  if (ratio == 1.0) return start;
-  const Eigen::VectorXd vertical = model.vertical_state();
-  return vertical + ratio * (start - vertical);
-}
 
 // Near alpha_n^h, Newton at fixed alpha falls onto the vertical state from any start off the discrete
 // branch. The branch is regular in its amplitude, so the start is found there: the statics with y_free
@@ -218,7 +212,7 @@ Eigen::VectorXd scaled_start(const CableModel<2>& model, const Eigen::VectorXd& 
 Eigen::VectorXd onset_start(const CableModel<2>& model, const shooting::Equilibrium& e,
                             const AnalysisOptions& options, double discrete, double expected_y_free) {
   const double alpha = model.parameters().alpha();
-  Eigen::VectorXd q = scaled_start(model, model.from_equilibrium(e), expected_y_free / e.y_free);
+  Eigen::VectorXd q = model.radially_scaled(model.from_equilibrium(e), expected_y_free / e.y_free);
   double y = expected_y_free;
   double previous_y2 = 0.0, previous_alpha = discrete;
   for (int correction = 0; correction < 12; ++correction) {
@@ -233,7 +227,7 @@ Eigen::VectorXd onset_start(const CableModel<2>& model, const shooting::Equilibr
     previous_y2 = y2;
     previous_alpha = branch.alpha;
     const double ratio = std::sqrt(next_y2 / y2);
-    q = scaled_start(model, q, ratio);
+    q = model.radially_scaled(q, ratio);
     y *= ratio;
   }
   std::ostringstream msg;

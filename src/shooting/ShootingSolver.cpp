@@ -204,7 +204,7 @@ double ShootingSolver::onset_mode_root(double alpha, int mode) const {
         << " relative, by the rounding of alpha to a double (the required accuracy is " << options_.accuracy;
     msg.precision(15);
     msg << "); y_free = " << root.tau0 / alpha << " to that accuracy. Accept it by raising the accuracy bound"
-        << " (solve --accuracy), or choose an alpha farther from alpha_" << mode << " = " << critical;
+        << " (--accuracy), or choose an alpha farther from alpha_" << mode << " = " << critical;
     throw ConvergenceError(msg.str());
   }
   return root.tau0;
