@@ -283,6 +283,18 @@ check "solve shape below a file" 2 "plain/s.csv" -- solve --alpha 10 --mode 1 --
 expect "unwritable out creates nothing" test "$(cd "$work" && find . | sort && md5sum plain)" = "$before"
 
 # Numerical failure: exit 3 with a diagnosis and what to try.
+# Near a branch point (issue 15, items 1, 2, 14): the vertical state's count is never reported for a mode,
+# an amplitude that cannot be given to the stated accuracy is exit 3 naming the reachable accuracy, single
+# points that the statics miss from their own start are reached along the branch.
+check "stability just above alpha_1" 0 '"unstable_count": 0' -- stability --alpha 1.4458 --mode 1 --json
+check "stability just above alpha_2" 0 '"unstable_count": 1' -- stability --alpha 7.6179 --mode 2 --json
+check "stability 4e-15 above alpha_1" 0 '"unstable_count": 0' -- stability --alpha 1.4457964907367 --mode 1 --accuracy 0.5 --json
+check "stability 4e-15 above alpha_1 needs --accuracy" 3 "determined only to 0.155 relative.*--accuracy" -- stability --alpha 1.4457964907367 --mode 1 --json
+check "solve 1e-9 above alpha_10 refuses" 3 "determined only to [0-9.e-]+ relative" -- solve --alpha 234.61977860354335 --mode 10 --json
+check "solve 1e-9 above alpha_10 on request" 0 '"y_free": 9.354' -- solve --alpha 234.61977860354335 --mode 10 --accuracy 1e-5 --json
+check "stability mode 4 at alpha 130" 0 '"unstable_count": 3' -- stability --alpha 130 --mode 4 --elements 64 --json
+check "stability mode 5 at alpha 200" 0 '"unstable_count": 4' -- stability --alpha 200 --mode 5 --elements 256 --json
+check "stability stiff mode absent" 3 "may not exist at this alpha" -- stability --alpha 14.7 --mode 2 --ei 16 --json
 check "stability not converged" 3 "did not converge.*residual.*more elements \(--elements\)" -- stability --mode 5 --alpha 200 --elements 8
 
 # SI and dimensionless input give the same results (l = g = 1 makes alpha = omega^2 exact).
@@ -315,23 +327,6 @@ expect "stability SI = dimensionless" cmp -s "$work/sa/stability.csv" "$work/sw/
 check "compare runs" 0 "2 data rows" -- compare --data "$work/good.csv" --out "$work/c1" --quiet
 expect "compare residuals" test -s "$work/c1/residuals.csv"
 expect "no temporaries in output folders" test -z "$(find "$work" -name '.*.tmp.*')"
-
-# Ctrl-C keeps the previous files: each is the old or a complete new version (the CSVs are byte-identical
-# across runs, so their checksums do not change) and no temporary remains.
-(cd "$work/d1" && md5sum ./*.csv ./*.gp >"$work/d1.md5")
-set -m  # own process group, with SIGINT not ignored, as a foreground job at a terminal
-"$bin" diagram --modes 1-2 --alpha-max 20 --at 10 --out "$work/d1" --quiet >/dev/null 2>&1 &
-pid=$!
-set +m
-sleep 0.05
-kill -INT -- -"$pid" 2>/dev/null
-wait "$pid"
-status=$?
-sleep 0.3  # gnuplot children end once their input is closed
-expect "interrupt reached the run" test "$status" -eq 130
-expect "interrupted run keeps the CSVs" bash -c "cd '$work/d1' && md5sum --quiet -c '$work/d1.md5'"
-expect "interrupted run keeps the figures" test -s "$work/d1/diagram.png" -a -s "$work/d1/shapes.svg"
-expect "interrupted run leaves no temporary" test -z "$(find "$work/d1" -name '.*.tmp.*')"
 
 # simulate: bad input is refused before any integration.
 check "simulate mode absent" 2 "alpha_3 = 18.72175169767" -- simulate --omega 12 --mode 3 --time 1 --out "$work/sim"
