@@ -17,13 +17,15 @@ struct SolveOptions {
   bool json = false;
   std::string shape_file;
   int samples = 201;
+  double accuracy = shooting::ShootingOptions{}.accuracy;
 };
 
 int run_solve(const SolveOptions& o) {
   const double alpha = o.input.resolved_alpha();
   if (!o.shape_file.empty()) ensure_writable_file(o.shape_file);
-  const shooting::ShootingSolver solver;
-  const shooting::Equilibrium e = solver.solve(alpha, o.mode, o.samples);
+  shooting::ShootingOptions shooting_options;
+  shooting_options.accuracy = o.accuracy;
+  const shooting::Equilibrium e = shooting::ShootingSolver(shooting_options).solve(alpha, o.mode, o.samples);
   if (!o.shape_file.empty()) {
     write_file_atomically(o.shape_file, [&](std::ostream& out) { write_shape_csv(out, e); });
   }
@@ -48,6 +50,10 @@ void register_solve(CLI::App& app, Action& action) {
   cmd->add_option("--shape", options->shape_file, "write the shape as CSV: s,x,y (per l), phi (rad), tension (per mu g l)");
   cmd->add_option("--samples", options->samples, "shape points equally spaced in s, 2 to 100000")
       ->transform(integer_in(2, 100000));
+  cmd->add_option("--accuracy", options->accuracy,
+                  "relative accuracy y_free must reach, else exit 3; it matters only within about 1e-5 (relative) "
+                  "above alpha_n, where y_free inherits the rounding of alpha (default 1e-10)")
+      ->transform(number_in(0.0, 0.1, "0 < accuracy <= 0.1"));
   cmd->callback([options, &action] { action = [options] { return run_solve(*options); }; });
 }
 
