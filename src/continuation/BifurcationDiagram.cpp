@@ -14,9 +14,24 @@ namespace {
 
 // The vertical state is traced from alpha = 1/4 (q = 1), well below the first branch point.
 constexpr double kVerticalStart = 1.0;
-// Free-end radius of the first point of a switched branch: the linear mode of that amplitude, where the
-// nonlinear correction (relative O(y^2)) is far below the corrector's tolerance for the node count.
+// The first point of a switched branch is the linear mode with free-end radius kSeedRadius, but with a
+// free-end slope tau0 = alpha y of at most kSeedSlope: the nonlinear correction is relative O(tau0^2), and
+// at high modes (alpha_31 = 2333) a radius of 1e-3 is already a slope of 2.3, where the corrector jumps
+// to another mode. Modes 1 to 5 keep the radius 1e-3 (slope 0.056 at alpha_5).
 constexpr double kSeedRadius = 1e-3;
+constexpr double kSeedSlope = 0.06;
+// Mode n's branch has n - 1 nodes whose features shrink like 1/n: the steps (in y and log alpha) are
+// capped at kStepTimesMode / n, at most 0.1 (also the resolution of the drawn curves, modes 1 to 5).
+constexpr double kStepTimesMode = 0.5;
+// Within this relative distance of alpha_n the direct residual gives the amplitude to about
+// 1e-13 / (2 distance) only (worse than 5e-12): labels there are solved by the shooting solver's own
+// solve(), which switches to its onset formulation right above alpha_n, so that `diagram --at` and
+// `solve` agree there.
+constexpr double kNearOnset = 1e-2;
+
+double seed_radius(double alpha_n) { return std::min(kSeedRadius, kSeedSlope / alpha_n); }
+
+bool near_onset(double alpha, double critical) { return alpha / critical - 1.0 < kNearOnset; }
 
 Options vertical_options(const DiagramSettings& s) {
   Options o;
@@ -27,14 +42,15 @@ Options vertical_options(const DiagramSettings& s) {
   return o;
 }
 
-Options mode_options(const DiagramSettings& s, double alpha_start) {
+Options mode_options(const DiagramSettings& s, int mode) {
   Options o;
-  o.ds = 0.02;
+  o.ds_max = std::min(0.1, kStepTimesMode / mode);
+  o.ds = o.ds_max / 5;
   o.ds_min = 1e-9;
-  o.ds_max = 0.1;  // also the resolution of the drawn curves
   o.lambda_max = ModeBranchProblem::parameter(s.alpha_max);
+  const double critical = linear::critical_alpha(mode);
   for (const double a : s.labels) {
-    if (a > alpha_start) o.labels.push_back(ModeBranchProblem::parameter(a));
+    if (a > critical && !near_onset(a, critical)) o.labels.push_back(ModeBranchProblem::parameter(a));
   }
   return o;
 }
@@ -50,6 +66,7 @@ class DiagramBuilder {
   std::vector<double> trace_vertical_state();
   void trace_mode(int mode, double alpha_n);
   shooting::Equilibrium labelled(int mode, double alpha, double tau0_guess) const;
+  shooting::Equilibrium solved_label(int mode, double alpha) const;
   shooting::Equilibrium vertical(double alpha) const;
   void report(const std::string& message) const {
     if (progress_) progress_(message);
@@ -83,59 +100,81 @@ std::vector<double> DiagramBuilder::trace_vertical_state() {
   if (static_cast<int>(critical.size()) < settings_.last_mode) {
     throw ConvergenceError("the vertical state traced to alpha = " + format_number(settings_.alpha_max) + " shows " +
                            std::to_string(critical.size()) + " branch points, fewer than mode " +
-                           std::to_string(settings_.last_mode) + " needs; try a tighter shooting tolerance");
+                           std::to_string(settings_.last_mode) + " needs: the branch-point detection failed (please report "
+                           "the command line)");
   }
   return critical;
 }
 
+// Where a mode branch could not be followed, what was reached and what the user can change: the part
+// traced so far (when there is one) and the modes below it are within reach of the options.
+[[noreturn]] void untraceable(int mode, double alpha_n, double reached, const DiagramSettings& s,
+                              const std::string& why) {
+  const std::string first = std::to_string(s.first_mode);
+  std::string advice;
+  if (reached > alpha_n) {
+    advice = " --modes " + first + "-" + std::to_string(mode) + " --alpha-max " + format_number(reached) +
+             " gives the diagram up to there.";
+  }
+  if (mode > s.first_mode) {
+    advice += " --modes " + first + "-" + std::to_string(mode - 1) + " traces the modes below it to alpha-max " +
+              format_number(s.alpha_max) + ".";
+  }
+  throw ConvergenceError("the mode-" + std::to_string(mode) + " branch, switched at alpha_" + std::to_string(mode) +
+                         " = " + format_number(alpha_n) + ", was traced only to alpha = " + format_number(reached) +
+                         ": " + why + "." + advice);
+}
+
 shooting::Equilibrium DiagramBuilder::labelled(int mode, double alpha, double tau0_guess) const {
   shooting::Equilibrium e = solver_.refine(alpha, tau0_guess, settings_.shape_samples);
-  if (e.mode != mode) {
-    throw ConvergenceError("the labelled point at alpha = " + format_number(alpha) + " refined onto mode " +
-                           std::to_string(e.mode) + " instead of mode " + std::to_string(mode) +
-                           "; try a smaller continuation step");
+  // From scratch if Newton from the continuation's guess went to another mode.
+  return e.mode == mode ? e : solved_label(mode, alpha);
+}
+
+shooting::Equilibrium DiagramBuilder::solved_label(int mode, double alpha) const {
+  try {
+    return solver_.solve(alpha, mode, settings_.shape_samples);
+  } catch (const ConvergenceError& e) {
+    throw ConvergenceError("the labelled point alpha = " + format_number(alpha) + " on mode " + std::to_string(mode) +
+                           " cannot be given: " + e.what() + " (or drop " + format_number(alpha) + " from --at)");
   }
-  return e;
 }
 
 void DiagramBuilder::trace_mode(int mode, double alpha_n) {
-  const ModeBranchProblem problem(solver_);
+  const ModeBranchProblem problem(solver_, mode);
   // Branch switching: the branch leaves the vertical state along (alpha, tau0) = (0, 1), so the first
-  // point is sought on the line y = kSeedRadius, seeded by the linear mode of that free-end radius.
-  const Eigen::VectorXd seed = Eigen::VectorXd::Constant(1, kSeedRadius);
+  // point is sought on the line y = seed radius, seeded by the linear mode of that free-end radius.
+  const Eigen::VectorXd seed = Eigen::VectorXd::Constant(1, seed_radius(alpha_n));
   const double p_n = ModeBranchProblem::parameter(alpha_n);
-  Options options = mode_options(settings_, alpha_n);
   DiagramBranch branch{mode, {{vertical(alpha_n), 0.0, 0}}};
   branch.points.front().equilibrium.mode = mode;
   const auto observe = [&](const Point& p) {
-    const double alpha = ModeBranchProblem::alpha(p.lambda);
     shooting::Equilibrium e = problem.equilibrium(p);
-    if (e.mode != mode || !(p.u(0) > 0.0)) {
-      throw ConvergenceError("the branch switched at the branch point alpha_" + std::to_string(mode) + " = " +
-                             format_number(alpha_n) + " reached an equilibrium with free-end radius " +
-                             format_number(p.u(0)) + " and " + std::to_string(e.mode - 1) +
-                             " nodes at alpha = " + format_number(alpha) + " instead of mode " + std::to_string(mode) +
-                             " (" + std::to_string(mode - 1) + " nodes); it did not stay on the mode-" +
-                             std::to_string(mode) + " branch; try a smaller continuation step");
+    if (e.mode != mode || !(p.u(0) > 0.0)) {  // caught and explained below
+      throw ConvergenceError("the next point, free-end radius " + format_number(p.u(0)) + " at alpha = " +
+                             format_number(e.alpha) + ", has " + std::to_string(e.mode - 1) + " nodes instead of " +
+                             std::to_string(mode - 1));
     }
     branch.points.push_back({e, p.step, p.newton_iterations});
-    report("mode " + std::to_string(mode) + ": alpha = " + format_number(alpha) +
+    report("mode " + std::to_string(mode) + ": alpha = " + format_number(e.alpha) +
            ", y_free = " + format_number(e.y_free));
   };
-  const Branch b = trace(problem, seed, p_n, Eigen::Vector2d(1.0, 0.0), options, observe);
+  const Branch b = [&] {
+    try {
+      return trace(problem, seed, p_n, Eigen::Vector2d(1.0, 0.0), mode_options(settings_, mode), observe);
+    } catch (const ConvergenceError& e) {
+      untraceable(mode, alpha_n, branch.points.back().equilibrium.alpha, settings_, e.what());
+    }
+  }();
   if (b.stop != StopReason::LambdaMax) {
-    throw ConvergenceError("the mode-" + std::to_string(mode) + " branch stopped at alpha = " +
-                           format_number(ModeBranchProblem::alpha(b.points.back().lambda)) + " before alpha_max = " +
-                           format_number(settings_.alpha_max) + " after " + std::to_string(b.points.size()) +
-                           " points; try a larger step");
+    untraceable(mode, alpha_n, branch.points.back().equilibrium.alpha, settings_,
+                "the continuation ended after " + std::to_string(b.points.size()) + " points");
   }
-  // Labels between the branch point and the first traced point (within O(kSeedRadius^2) of alpha_n):
-  // the amplitude grows like sqrt(alpha - alpha_n) there.
-  const shooting::Equilibrium& first = branch.points[1].equilibrium;
+  // Labels near alpha_n (see kNearOnset), and any below the first traced point, which the tracer cannot see.
+  const double critical = linear::critical_alpha(mode);
   for (const double a : settings_.labels) {
-    if (a > alpha_n && a <= first.alpha) {
-      const double guess = first.tau_free * std::sqrt((a - alpha_n) / (first.alpha - alpha_n));
-      diagram_.special_points.push_back({SpecialType::Label, mode, labelled(mode, a, guess)});
+    if (a > critical && (near_onset(a, critical) || ModeBranchProblem::parameter(a) <= b.points.front().lambda)) {
+      diagram_.special_points.push_back({SpecialType::Label, mode, solved_label(mode, a)});
     }
   }
   for (const SpecialPoint& sp : b.special_points) {
@@ -163,9 +202,12 @@ BifurcationDiagram DiagramBuilder::build() {
 }  // namespace
 
 void validate(const DiagramSettings& s) {
-  if (s.first_mode < 1 || s.last_mode < s.first_mode || s.last_mode > 60) {
+  // Every mode born below the largest alpha-max can be traced.
+  const int highest = linear::modes_below(kMaxDiagramAlpha);
+  if (s.first_mode < 1 || s.last_mode < s.first_mode || s.last_mode > highest) {
     throw InputError("modes " + std::to_string(s.first_mode) + "-" + std::to_string(s.last_mode) +
-                     " are not a valid range: need 1 <= first <= last <= 60");
+                     " are not a valid range: need 1 <= first <= last <= " + std::to_string(highest) +
+                     " (the modes born below alpha = " + format_number(kMaxDiagramAlpha) + ")");
   }
   const double needed = linear::critical_alpha(s.last_mode);
   if (!(s.alpha_max > needed && s.alpha_max <= kMaxDiagramAlpha)) {

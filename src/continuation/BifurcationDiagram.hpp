@@ -1,8 +1,10 @@
 #pragma once
 // The helicoseir's bifurcation diagram: the vertical state traced in alpha with its branch points
 // detected (never taken from the Bessel zeros), the branch of every requested mode switched onto at its
-// branch point and traced to alpha_max, folds detected, and labelled points (UZ) at user-given alpha
-// located on every branch and refined by shooting at exactly that alpha.
+// branch point and traced to alpha_max (every accepted point keeps the mode's node count, or the step is
+// retried smaller), folds detected, and labelled points (UZ) at user-given alpha located on every branch
+// and refined by shooting at exactly that alpha; within 1e-2 (relative) of alpha_n a label is the shooting
+// solver's solve() at that alpha, or the diagram fails naming it.
 #include <functional>
 #include <string>
 #include <vector>
@@ -54,8 +56,9 @@ struct BifurcationDiagram {
 
 using DiagramProgress = std::function<void(const std::string&)>;
 
-// Throws InputError for invalid settings, ConvergenceError (with a diagnosis) when a branch cannot be
-// traced, a branch point is missed or a switched branch is not the expected mode.
+// Throws InputError for invalid settings, ConvergenceError (with a diagnosis and the options that reach
+// what can be reached) when a branch cannot be traced, a branch point is missed, or a labelled point
+// cannot be given to the shooting solver's accuracy bound (it is named).
 BifurcationDiagram compute_diagram(const DiagramSettings& settings, const DiagramProgress& progress = {});
 
 }  // namespace helicoseir::continuation

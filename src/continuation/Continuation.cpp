@@ -181,7 +181,8 @@ Point Tracer::finish(const Eigen::VectorXd& x, const Evaluation& f,
 bool Tracer::acceptable(const Point& from, const Correction& c) const {
   if (!c.point || !c.point->tangent.allFinite() || !std::isfinite(c.point->branch_test)) return false;
   // A sharp turn means the corrector landed on another curve (typically across a branch point).
-  return from.tangent.dot(c.point->tangent) >= std::cos(options_.max_turn);
+  return from.tangent.dot(c.point->tangent) >= std::cos(options_.max_turn) &&
+         problem_.admissible(c.point->u, c.point->lambda);
 }
 
 double Tracer::target(EventKind kind, double label) const {
@@ -270,7 +271,8 @@ void Tracer::stalled(const Point& at, double ds, const Correction& last) const {
   std::ostringstream msg;
   msg << "continuation stalled at lambda = " << at.lambda << " (max |u| = " << at.u.cwiseAbs().maxCoeff()
       << "): the corrector failed at step " << ds << " (ds_min = " << options_.ds_min << "); last failure: "
-      << (last.failure.empty() ? "the tangent turned by more than max_turn = " + std::to_string(options_.max_turn)
+      << (last.failure.empty() ? "the tangent turned by more than max_turn = " + std::to_string(options_.max_turn) +
+                                     " or the point was not admissible"
                                : last.failure)
       << "; try a smaller ds_max or ds_min, or a looser Newton tolerance";
   throw ConvergenceError(msg.str());

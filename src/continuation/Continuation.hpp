@@ -5,7 +5,8 @@
 // tangent of the curve in (u, lambda) at the last point; the cubic through the last two points (the tangent
 // line at the first) predicts it there, and Newton corrects it on that hyperplane (the bordered system
 // [F_u F_lambda; t^T]), which stays regular at folds where F_u alone is singular. The step adapts: it grows
-// after fast Newton convergence and halves after a failure; each point records the step that reached it.
+// after fast Newton convergence and halves after a failure (no convergence, a sharp turn, or a point the
+// problem declares not admissible); each point records the step that reached it.
 //
 // Special points are detected by sign changes of test functions between consecutive points and then
 // located inside the step, predicted by the cubic Hermite interpolant of the two points:
@@ -50,6 +51,10 @@ class Problem {
   // folds. Problems with a cheaper or better-conditioned test (e.g. det F_u on a trivial branch) override.
   virtual double branch_test(const Eigen::VectorXd& u, double lambda, const Evaluation& f,
                              const Eigen::VectorXd& tangent) const;
+  // An invariant of the traced branch at a corrected point, e.g. a node count that is constant along it.
+  // A point that breaks it lies on another curve: it is rejected like a sharp turn and the step retried
+  // halved, which keeps the tracer on its branch where other branches pass closer than a step.
+  virtual bool admissible(const Eigen::VectorXd& /*u*/, double /*lambda*/) const { return true; }
 };
 
 struct Options {

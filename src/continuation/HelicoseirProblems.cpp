@@ -10,9 +10,13 @@ const shooting::Shot& RememberingShooter::shoot(double tau0, double alpha) const
   return *last_;
 }
 
+const shooting::Shot& RememberingShooter::shot(double tau0, double alpha) const {
+  if (last_ && last_->tau0 == tau0 && last_->alpha == alpha) return *last_;
+  return shoot(tau0, alpha);
+}
+
 shooting::Equilibrium RememberingShooter::summarize(double tau0, double alpha) const {
-  if (last_ && last_->tau0 == tau0 && last_->alpha == alpha) return shooting::ShootingSolver::summarize(*last_);
-  return shooting::ShootingSolver::summarize(shoot(tau0, alpha));
+  return shooting::ShootingSolver::summarize(shot(tau0, alpha));
 }
 
 double VerticalStateProblem::parameter(double alpha) { return 2.0 * std::sqrt(alpha); }
@@ -44,6 +48,13 @@ Evaluation ModeBranchProblem::evaluate(const Eigen::VectorXd& u, double p) const
   const double g_tau0 = (shot.d_tau0 - g) / tau0;
   const double g_alpha = shot.d_alpha / tau0;
   return scalar_evaluation(g, g_tau0 * a, a * (g_alpha + g_tau0 * y));
+}
+
+// The tracer calls this right after the corrector's last evaluation, so the node count comes from the
+// remembered shot at no cost.
+bool ModeBranchProblem::admissible(const Eigen::VectorXd& u, double p) const {
+  if (!mode_) return true;
+  return u(0) > 0.0 && shooter_.shot(tau_free(u(0), p), alpha(p)).interior_sign_changes + 1 == *mode_;
 }
 
 }  // namespace helicoseir::continuation

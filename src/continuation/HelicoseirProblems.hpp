@@ -22,7 +22,8 @@ class RememberingShooter {
  public:
   explicit RememberingShooter(const shooting::ShootingSolver& solver) : solver_(solver) {}
   const shooting::Shot& shoot(double tau0, double alpha) const;
-  // From the remembered shot when it was taken at (tau0, alpha), else from a new one.
+  // The remembered shot when it was taken at (tau0, alpha), else a new one.
+  const shooting::Shot& shot(double tau0, double alpha) const;
   shooting::Equilibrium summarize(double tau0, double alpha) const;
 
  private:
@@ -49,7 +50,10 @@ class VerticalStateProblem : public Problem {
 
 class ModeBranchProblem : public Problem {
  public:
-  explicit ModeBranchProblem(const shooting::ShootingSolver& solver) : shooter_(solver) {}
+  // With a mode, a point is admissible only with that mode's node count and y > 0: a corrector that
+  // lands on a neighbouring branch (they pass within a step of each other at high modes) is rejected.
+  explicit ModeBranchProblem(const shooting::ShootingSolver& solver, std::optional<int> mode = std::nullopt)
+      : shooter_(solver), mode_(mode) {}
   static double alpha(double p);
   static double parameter(double alpha);
   static double tau_free(double y, double p) { return alpha(p) * y; }
@@ -57,12 +61,14 @@ class ModeBranchProblem : public Problem {
   int dimension() const override { return 1; }
   // Not finite on the vertical state y = 0, where the deflated residual is 0/0.
   Evaluation evaluate(const Eigen::VectorXd& u, double p) const override;
+  bool admissible(const Eigen::VectorXd& u, double p) const override;
   shooting::Equilibrium equilibrium(const Point& p) const {
     return shooter_.summarize(tau_free(p.u(0), p.lambda), alpha(p.lambda));
   }
 
  private:
   RememberingShooter shooter_;
+  std::optional<int> mode_;
 };
 
 }  // namespace helicoseir::continuation

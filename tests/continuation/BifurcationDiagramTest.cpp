@@ -5,9 +5,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <string>
 
 #include "common/Errors.hpp"
+#include "common/Format.hpp"
 #include "continuation/BifurcationDiagram.hpp"
+#include "continuation/HelicoseirProblems.hpp"
 #include "linear/BesselLinearization.hpp"
 
 namespace helicoseir::continuation {
@@ -42,7 +46,20 @@ TEST(BifurcationDiagram, BranchPointsAreTheBesselValues) {
     const double j = linear::bessel_zero_j0(n);
     EXPECT_LT(relative(bps[n - 1].equilibrium.alpha, j * j / 4.0), 1e-10) << "mode " << n;
     EXPECT_EQ(bps[n - 1].mode, n);
-    EXPECT_EQ(bps[n - 1].equilibrium.y_free, 0.0);
+  }
+}
+
+TEST(BifurcationDiagram, TheCharacteristicFunctionChangesSignAtEachBranchPoint) {
+  // An independent solver 10x tighter: dR/dtau0 on the vertical state (J0(2 sqrt(alpha)) up to a
+  // positive factor) has opposite signs 1e-11 (relative) below and above each detected branch point.
+  shooting::ShootingOptions tight;
+  tight.relative_tolerance = 1e-14;
+  const shooting::ShootingSolver solver(tight);
+  for (const auto& bp : of_type(paper_diagram(), SpecialType::BranchPoint)) {
+    const double a = bp.equilibrium.alpha;
+    const double below = solver.shoot(0.0, a * (1.0 - 1e-11)).d_tau0;
+    const double above = solver.shoot(0.0, a * (1.0 + 1e-11)).d_tau0;
+    EXPECT_LT(below * above, 0.0) << "mode " << bp.mode << " alpha " << a;
   }
 }
 
@@ -114,17 +131,89 @@ TEST(BifurcationDiagram, AmplitudeGrowsLikeSquareRootNearTheBranchPoint) {
   }
 }
 
-TEST(BifurcationDiagram, LabelJustAboveTheBranchPointIsFound) {
+// The diagram of one mode to 1.01 alpha_n with the given labels.
+BifurcationDiagram near_onset_diagram(int mode, const std::vector<double>& labels) {
   DiagramSettings s;
-  s.last_mode = 1;
-  s.alpha_max = 3.0;
-  const double a = linear::critical_alpha(1) * (1.0 + 1e-7);
-  s.labels = {a};
-  const auto uz = of_type(compute_diagram(s), SpecialType::Label);
-  ASSERT_EQ(uz.size(), 1u);
+  s.first_mode = s.last_mode = mode;
+  s.alpha_max = 1.01 * linear::critical_alpha(mode);
+  s.labels = labels;
+  return compute_diagram(s);
+}
+
+// A labelled alpha near onset is in the diagram with shooting's own solve() value, or the diagram fails
+// naming it where solve() refuses it (its amplitude cannot be given to the accuracy bound there).
+void expect_label_as_solve_gives_it(int mode, double a) {
+  std::optional<shooting::Equilibrium> ref;
+  try {
+    ref = shooting::ShootingSolver().solve(a, mode, 2);
+  } catch (const ConvergenceError&) {
+    try {
+      near_onset_diagram(mode, {a});
+      ADD_FAILURE() << "mode " << mode << ": solve refuses alpha " << a << " but the diagram gave it";
+    } catch (const ConvergenceError& e) {
+      EXPECT_NE(std::string(e.what()).find(format_number(a)), std::string::npos) << e.what();
+    }
+    return;
+  }
+  const auto uz = of_type(near_onset_diagram(mode, {a}), SpecialType::Label);
+  ASSERT_EQ(uz.size(), 1u) << "mode " << mode << " alpha " << a;
   EXPECT_EQ(uz[0].equilibrium.alpha, a);
-  const shooting::Equilibrium ref = shooting::ShootingSolver().solve(a, 1, 2);
-  EXPECT_LT(relative(uz[0].equilibrium.y_free, ref.y_free), 1e-9);
+  EXPECT_EQ(uz[0].equilibrium.mode, mode);
+  EXPECT_LE(relative(uz[0].equilibrium.y_free, ref->y_free), 1e-12) << "mode " << mode << " alpha " << a;
+}
+
+TEST(BifurcationDiagram, LabelsJustAboveTheBranchPointAreSolvesValues) {
+  for (int n = 1; n <= 3; ++n) {
+    for (const double d : {1e-9, 1e-6, 1e-3}) expect_label_as_solve_gives_it(n, linear::critical_alpha(n) * (1.0 + d));
+  }
+}
+
+TEST(BifurcationDiagram, LabelsBelowTheFirstContinuationPointAreNotDropped) {
+  // The cases: a few ulps above alpha_1 and alpha_2, below the detected branch points.
+  expect_label_as_solve_gives_it(1, 1.4457964907367);
+  expect_label_as_solve_gives_it(2, 7.6178155859156);
+  // Between the branch point and the branch's first traced point (about 5e-7 above alpha_1).
+  expect_label_as_solve_gives_it(1, linear::critical_alpha(1) * (1.0 + 1e-7));
+}
+
+TEST(BifurcationDiagram, AModeBranchAdmitsOnlyItsOwnNodeCount) {
+  // At alpha = 20 modes 1 to 3 exist (alpha_3 = 18.7); their radii from independent solves.
+  const shooting::ShootingSolver solver;
+  const double p = ModeBranchProblem::parameter(20.0);
+  const ModeBranchProblem mode2(solver, 2), any(solver);
+  const auto y = [&](int n) { return Eigen::VectorXd::Constant(1, solver.solve(20.0, n, 2).y_free); };
+  EXPECT_TRUE(mode2.admissible(y(2), p));
+  EXPECT_FALSE(mode2.admissible(y(1), p));
+  EXPECT_FALSE(mode2.admissible(y(3), p));
+  EXPECT_FALSE(mode2.admissible(-y(2), p));  // the mirror image is the other half of the pitchfork
+  EXPECT_TRUE(any.admissible(y(3), p));
+}
+
+TEST(BifurcationDiagram, HighModesAreTracedToAlphaTenThousandOnTheirOwnBranch) {
+  const shooting::ShootingSolver solver;
+  for (const int n : {31, 63}) {  // 63: the last mode born below 1e4
+    DiagramSettings s;
+    s.first_mode = s.last_mode = n;
+    s.alpha_max = 1e4;
+    s.labels = {1e4};
+    const BifurcationDiagram d = compute_diagram(s);
+    const DiagramBranch& b = d.branches.at(1);
+    ASSERT_EQ(b.mode, n);
+    for (const DiagramBranchPoint& p : b.points) EXPECT_EQ(p.equilibrium.mode, n) << "alpha " << p.equilibrium.alpha;
+    EXPECT_NEAR(b.points.back().equilibrium.alpha, 1e4, 1e-8);
+    const auto uz = of_type(d, SpecialType::Label);
+    ASSERT_EQ(uz.size(), 1u) << "mode " << n;
+    const shooting::Equilibrium ref = solver.solve(1e4, n, 2);
+    EXPECT_LT(relative(uz[0].equilibrium.y_free, ref.y_free), 1e-10) << "mode " << n;
+    // Every tenth branch point against an independent solve at its alpha: to 1e-10 relative, plus the
+    // tracer's absolute Newton tolerance 1e-13 max(1, |(y, log alpha)|) <= 1e-12, which dominates for
+    // the small radii of high modes near onset (y = 1e-4 to 1e-3).
+    for (std::size_t i = 5; i < b.points.size(); i += 10) {
+      const shooting::Equilibrium& e = b.points[i].equilibrium;
+      const double ref_y = solver.solve(e.alpha, n, 2).y_free;
+      EXPECT_LE(std::abs(e.y_free - ref_y), 1e-10 * ref_y + 1e-12) << "mode " << n << " alpha " << e.alpha;
+    }
+  }
 }
 
 TEST(BifurcationDiagram, ModeOneReachesAlphaTenThousandWithoutTheStepCollapsing) {

@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
+#include <vector>
 
 #include "common/Errors.hpp"
 #include "continuation/Continuation.hpp"
@@ -212,6 +214,30 @@ TEST(Continuation, CollapsedStepIsAConvergenceErrorWithDiagnosis) {
     EXPECT_NE(what.find("ds_min"), std::string::npos) << what;
     EXPECT_NE(what.find("not finite"), std::string::npos) << what;
   }
+}
+
+// The circle's right half only: a point past the fold (u < 0) is not admissible.
+struct RightHalfCircle : Circle {
+  bool admissible(const Eigen::VectorXd& u, double) const override { return u(0) >= 0.0; }
+};
+
+TEST(Continuation, PointsThatAreNotAdmissibleAreRejectedAndTheStepShrinks) {
+  Options o;
+  o.ds = 0.1;
+  o.ds_min = 1e-6;
+  o.detect_folds = false;
+  std::vector<Point> seen;
+  try {
+    trace(RightHalfCircle{}, vec({1.0}), 0.0, vec({0.0, 1.0}), o, [&](const Point& p) { seen.push_back(p); });
+    FAIL() << "expected ConvergenceError";
+  } catch (const ConvergenceError& e) {
+    EXPECT_NE(std::string(e.what()).find("not admissible"), std::string::npos) << e.what();
+  }
+  // Every accepted point is on the right half, and the tracer got to within a few ds_min of the fold at
+  // (u, lambda) = (0, 1) (in arclength) before the step collapsed.
+  ASSERT_FALSE(seen.empty());
+  for (const Point& p : seen) EXPECT_GE(p.u(0), 0.0);
+  EXPECT_LT(std::abs(std::atan2(seen.back().lambda, seen.back().u(0)) - M_PI / 2), 1e-5);
 }
 
 TEST(Continuation, InconsistentSizesAreInputErrors) {
