@@ -72,11 +72,13 @@ std::vector<compare::DataPoint> read_checked_data(const std::string& path) {
 int run_compare(const CompareOptions& o) {
   const std::vector<compare::DataPoint> data = read_checked_data(o.data);
   ensure_writable_directory(o.out);
+  OutputRun outputs(o.out);
   const Progress progress(o.quiet);
   const compare::Comparison c = compare::compare(data, o.data, [&](const std::string& m) { progress.update(m); });
   progress.update("writing figures");
   write_file_atomically(std::filesystem::path(o.out) / "residuals.csv", compare::residuals_csv(c.residuals));
   output::render(o.out, diagram_figure(c.diagram, o.log_alpha, "comparison", data_overlay(data)));
+  outputs.commit();
   progress.finish();
   std::cout << summary(c, o);
   return 0;

@@ -193,6 +193,7 @@ int run_diagram(const DiagramOptions& o) {
   for (const double omega : o.at_omega) settings.labels.push_back(o.input.alpha_from_si("--at-omega", omega));
   validate_settings(settings, o);
   ensure_writable_directory(o.out);
+  OutputRun outputs(o.out);
   const Progress progress(o.quiet);
   const auto start = std::chrono::steady_clock::now();
   const BifurcationDiagram d =
@@ -203,6 +204,7 @@ int run_diagram(const DiagramOptions& o) {
   std::vector<output::Figure> figures{diagram_figure(d, o.log_alpha, "diagram")};
   if (labelled) figures.push_back(shapes_figure(d));
   const bool drawn = output::render(o.out, figures);
+  outputs.commit();
   progress.finish();
   std::cout << summary(d, seconds, o.out, labelled, drawn);
   return 0;

@@ -186,6 +186,7 @@ int run_reproduce(const ReproduceOptions& o) {
   const fs::path out = o.out;
   const std::optional<std::string> data = checked_comparison_data(o);
   ensure_writable_directory(out);
+  OutputRun outputs(out);  // every stage's files are renamed together at the end
   const Progress progress(o.quiet);
   std::string report = "# helicoseir: the rotating chain of Yoo, Dmitrochenko and Pogorelov, reproduced\n\n"
                        "All values dimensionless (lengths / l, alpha = omega^2 l / g) unless units are given.\n\n";
@@ -202,6 +203,7 @@ int run_reproduce(const ReproduceOptions& o) {
   progress.update("comparison with data");
   report += comparison_section(out, data, true);
   write_file_atomically(out / "report.md", report);
+  outputs.commit();
   progress.finish();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cerr << "reproduce: results in " << out.string() << "/report.md (" << format_number(seconds, 3) << " s)\n";

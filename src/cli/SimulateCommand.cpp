@@ -248,6 +248,7 @@ int run_simulate(const SimulateOptions& o) {
   const dynamics::ChainSimulationOptions run = run_options(o);
   const fs::path dir(o.out);
   ensure_writable_directory(dir);
+  OutputRun outputs(dir);
   const Progress progress(o.quiet);
   const dynamics::WorkEstimate work = dynamics::estimate_work(run);
   const std::string cap = std::to_string(work.step_cap);
@@ -273,6 +274,7 @@ int run_simulate(const SimulateOptions& o) {
                                               1.05 * run.cable.length),
                              5);
   }
+  outputs.commit();
   std::cout << dump(summary);
   return 0;
 }

@@ -398,10 +398,12 @@ int run_sweep(const StabilityOptions& o) {
   sweep.analysis = analysis_options(o);
   sweep.validate();
   ensure_writable_directory(o.out);
+  OutputRun outputs(o.out);
   const Progress progress(o.quiet);
   const auto branches = ancf::sweep_stability(sweep, [&](const std::string& m) { progress.update(m); });
   progress.finish();
   write_stability_outputs(o.out, branches, o);
+  outputs.commit();  // before the exit 3 for failed points: the sweep writes everything
   const std::string failed = failure_summary(branches, o.out);
   if (!failed.empty()) throw ConvergenceError(failed);
   return 0;

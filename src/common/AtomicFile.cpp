@@ -1,108 +1,179 @@
 #include "common/AtomicFile.hpp"
 
-#include <csignal>
+#include <atomic>
+#include <cerrno>
 #include <cstring>
+#include <fcntl.h>
+#include <cstdio>
 #include <fstream>
-#include <mutex>
+#include <iostream>
+#include <sstream>
 #include <system_error>
 #include <unistd.h>
 
 #include "common/Errors.hpp"
+#include "common/OutputRun.hpp"
 
 namespace helicoseir {
 namespace fs = std::filesystem;
 
 namespace {
 
-fs::path temporary_sibling(const fs::path& path) {
-  std::string name = ".";
-  name += path.filename().string();
-  name += ".tmp.";
-  name += std::to_string(::getpid());
-  return path.parent_path() / name;
-}
+// File names are at most 255 bytes on common file systems: a longer NAME is replaced by its hash, so the
+// temporary of any valid name is valid too. PID.N makes it unique.
+constexpr std::size_t kLongestKeptName = 64;
+constexpr int kMostSymlinks = 40;  // as the kernel's ELOOP limit
 
-// The temporaries being written, for the signal handler: Ctrl-C removes them and leaves the previous
-// versions of the targets untouched. Fixed slots, because a signal handler may not allocate.
-constexpr int kSlots = 8;
-char g_in_flight[kSlots][4096];
-volatile std::sig_atomic_t g_slot_used[kSlots] = {};
+}  // namespace
 
-extern "C" void remove_in_flight_and_reraise(int signal) {
-  for (int i = 0; i < kSlots; ++i) {
-    if (g_slot_used[i]) ::unlink(g_in_flight[i]);
+fs::path temporary_sibling(const fs::path& target) {
+  static std::atomic<unsigned long> counter{0};
+  std::string name = target.filename().string();
+  if (name.size() > kLongestKeptName) {
+    std::ostringstream hash;
+    hash << std::hex << std::hash<std::string>{}(name);
+    name = hash.str();
   }
-  std::signal(signal, SIG_DFL);
-  std::raise(signal);
+  return target.parent_path() /
+         ("." + name + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++));
 }
 
-void install_interrupt_handlers() {
-  static std::once_flag once;
-  std::call_once(once, [] {
-    std::signal(SIGINT, remove_in_flight_and_reraise);
-    std::signal(SIGTERM, remove_in_flight_and_reraise);
-  });
+namespace {
+
+bool names_open_file(const fs::path& path) { return path.string().starts_with("/proc/"); }
+
+// The descriptor of this process that `path` names (/dev/stdout, /dev/fd/N, /proc/self/fd/N), or -1.
+// Written through that descriptor, the content lands where the process's own output goes, in order;
+// opened anew, it would start at offset 0 of a redirected file and overwrite what was printed.
+int own_descriptor(const fs::path& path) {
+  const std::string p = path.string();
+  if (p == "/dev/stdout") return 1;
+  if (p == "/dev/stderr") return 2;
+  for (const std::string prefix : {"/dev/fd/", "/proc/self/fd/"}) {
+    if (!p.starts_with(prefix)) continue;
+    const std::string digits = p.substr(prefix.size());
+    if (digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) return -1;
+    return std::stoi(digits);
+  }
+  return -1;
+}
+
+struct Destination {
+  fs::path path;
+  bool direct;          // written in place, without temporary and rename
+  int descriptor = -1;  // an open descriptor of this process to write through
+};
+
+// Follows the chain of symlinks (also a dangling one: the file is created at its end, as the shell's `>`
+// would). A link into /proc stands for an open file of the process (/dev/stdout), not a place to rename to.
+Destination destination_of(const fs::path& path) {
+  fs::path p = path;
+  for (int hops = 0;; ++hops) {
+    if (const int fd = own_descriptor(p); fd >= 0) return {path, true, fd};
+    if (names_open_file(p)) return {path, true};
+    std::error_code ec;
+    if (!fs::is_symlink(fs::symlink_status(p, ec))) break;
+    if (hops == kMostSymlinks) throw InputError("cannot write '" + path.string() + "': too many symbolic links");
+    const fs::path link = fs::read_symlink(p, ec);
+    if (ec) throw InputError("cannot write '" + path.string() + "': " + ec.message());
+    p = link.is_absolute() ? link : p.parent_path() / link;
+  }
+  std::error_code ec;
+  const fs::file_status status = fs::status(p, ec);
+  if (fs::is_directory(status)) throw InputError("cannot write '" + path.string() + "': it is a folder");
+  return {p, fs::exists(status) && !fs::is_regular_file(status)};
+}
+
+fs::path folder_of(const fs::path& path) { return path.parent_path().empty() ? fs::path(".") : path.parent_path(); }
+
+// Creates `path` exclusively (never through a link planted at that name); returns 0 or the errno.
+int create_new_file(const fs::path& path) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd < 0) return errno;
+  ::close(fd);
+  return 0;
+}
+
+// A new file at `path` for the output named `named`, removed with the returned object unless renamed.
+TrackedFile new_tracked_file(const fs::path& path, const fs::path& named) {
+  if (const int error = create_new_file(path)) {
+    throw InputError("cannot write '" + named.string() + "' in the folder '" + folder_of(path).string() +
+                     "': " + std::strerror(error));
+  }
+  return TrackedFile(path);
 }
 
 }  // namespace
 
-TemporaryFile::TemporaryFile(const fs::path& target) : target_(target), path_(temporary_sibling(target)) {
-  install_interrupt_handlers();
-  const std::string text = path_.string();
-  for (int i = 0; i < kSlots && text.size() < sizeof g_in_flight[i]; ++i) {
-    if (g_slot_used[i]) continue;
-    std::memcpy(g_in_flight[i], text.c_str(), text.size() + 1);
-    g_slot_used[i] = 1;
-    slot_ = i;
-    break;
-  }
+StagedFile::StagedFile(const fs::path& target) {
+  const Destination d = destination_of(target);
+  target_ = d.path;
+  descriptor_ = d.descriptor;
+  if (d.direct) return;
+  temporary_.emplace(new_tracked_file(temporary_sibling(target_), target));
 }
 
-TemporaryFile::~TemporaryFile() {
-  if (slot_ >= 0) g_slot_used[slot_] = 0;
-  if (!committed_) {
-    std::error_code ignored;
-    fs::remove(path_, ignored);
+const fs::path& StagedFile::path() const { return temporary_ ? temporary_->path() : target_; }
+
+void StagedFile::commit() {
+  if (!temporary_) return;
+  if (OutputRun* run = OutputRun::active()) {
+    run->defer(std::move(*temporary_), target_);
+  } else {
+    temporary_->rename_to(target_);
   }
+  temporary_.reset();
 }
 
-void TemporaryFile::commit() {
-  std::error_code ec;
-  fs::rename(path_, target_, ec);
-  if (ec) throw InputError("cannot replace '" + target_.string() + "': " + ec.message());
-  committed_ = true;
+fs::path current_content(const fs::path& path) {
+  const Destination d = destination_of(path);
+  const OutputRun* run = OutputRun::active();
+  const fs::path* waiting = run ? run->waiting_content(d.path) : nullptr;
+  return waiting ? *waiting : d.path;
 }
+
+namespace {
+
+// A device, a pipe or an open file of the process takes the bytes as they come: there is nothing to replace.
+void write_in_place(const StagedFile& file, const fs::path& named, const std::string& content) {
+  std::cout.flush();  // what the process printed before comes first when the target is its stdout
+  std::fflush(nullptr);
+  const bool own = file.descriptor() >= 0;
+  const int fd = own ? file.descriptor() : ::open(file.path().c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
+  if (fd < 0) throw InputError("cannot write '" + named.string() + "': " + std::strerror(errno));
+  int error = 0;
+  for (std::size_t done = 0; done < content.size() && error == 0;) {
+    const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
+    if (n >= 0) done += static_cast<std::size_t>(n);
+    else if (errno != EINTR) error = errno;
+  }
+  if (!own && ::close(fd) != 0 && error == 0) error = errno;
+  if (error) throw InputError("writing '" + named.string() + "' failed: " + std::strerror(error));
+}
+
+}  // namespace
 
 void write_file_atomically(const fs::path& path, const std::function<void(std::ostream&)>& fill) {
-  TemporaryFile tmp(path);
+  StagedFile file(path);
+  if (file.direct()) {
+    std::ostringstream content;
+    fill(content);
+    write_in_place(file, path, content.str());
+    return;
+  }
   {
-    std::ofstream out(tmp.path(), std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError("cannot write '" + path.string() + "': the folder is not writable");
+    std::ofstream out(file.path(), std::ios::binary | std::ios::trunc);
+    if (!out) throw InputError("cannot write '" + path.string() + "': " + std::strerror(errno));
     fill(out);
     out.flush();
     if (!out) throw InputError("writing '" + path.string() + "' failed (disk full?)");
   }
-  tmp.commit();
+  file.commit();
 }
 
 void write_file_atomically(const fs::path& path, const std::string& content) {
   write_file_atomically(path, [&](std::ostream& out) { out << content; });
 }
-
-namespace {
-
-// Creates and removes a file in `dir`: permission bits do not tell (root, read-only mounts, /proc).
-bool can_create_files_in(const fs::path& dir) {
-  const fs::path probe = temporary_sibling(dir / "write-probe");
-  std::ofstream out(probe);
-  if (!out) return false;
-  out.close();
-  std::error_code ignored;
-  fs::remove(probe, ignored);
-  return true;
-}
-
-}  // namespace
 
 void ensure_writable_directory(const fs::path& dir) {
   std::error_code ec;
@@ -110,19 +181,29 @@ void ensure_writable_directory(const fs::path& dir) {
   if (ec || !fs::is_directory(dir)) {
     throw InputError("--out '" + dir.string() + "' is not a folder that can be created: " + ec.message());
   }
-  if (!can_create_files_in(dir)) throw InputError("--out '" + dir.string() + "' is not writable");
+  // Creating a file is the proof: permission bits do not tell (root, read-only mounts, /proc).
+  const fs::path probe = temporary_sibling(dir / "write-probe");
+  if (const int error = create_new_file(probe)) {
+    throw InputError("--out '" + dir.string() + "' is not writable (" + std::strerror(error) + ")");
+  }
+  const TrackedFile remove_probe(probe);
 }
 
 void ensure_writable_file(const fs::path& path) {
+  const Destination d = destination_of(path);
+  if (d.direct) {
+    if (::access(d.path.c_str(), W_OK) != 0) {
+      throw InputError("cannot write '" + path.string() + "': " + std::strerror(errno));
+    }
+    return;
+  }
+  const fs::path dir = folder_of(d.path);
   std::error_code ec;
-  if (fs::is_directory(path, ec)) throw InputError("cannot write '" + path.string() + "': it is a folder");
-  const fs::path dir = path.parent_path().empty() ? fs::path(".") : path.parent_path();
   if (!fs::is_directory(dir, ec)) {
     throw InputError("cannot write '" + path.string() + "': the folder '" + dir.string() + "' does not exist");
   }
-  if (!can_create_files_in(dir)) {
-    throw InputError("cannot write '" + path.string() + "': the folder '" + dir.string() + "' is not writable");
-  }
+  // The real name when it is new (the file system may refuse it: too long, invalid), else a temporary.
+  const TrackedFile probe = new_tracked_file(fs::exists(d.path, ec) ? temporary_sibling(d.path) : d.path, path);
 }
 
 }  // namespace helicoseir

@@ -1,1 +1,1 @@
-target_sources(helicoseir_lib PRIVATE AtomicFile.cpp Format.cpp Progress.cpp)
+target_sources(helicoseir_lib PRIVATE AtomicFile.cpp Format.cpp OutputRun.cpp Progress.cpp TrackedFile.cpp)

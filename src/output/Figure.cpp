@@ -7,6 +7,7 @@
 #include <gnuplot-iostream.h>
 
 #include "common/AtomicFile.hpp"
+#include "output/Quoting.hpp"
 
 namespace helicoseir::output {
 namespace fs = std::filesystem;
@@ -27,24 +28,59 @@ bool gnuplot_available() {
   return available;
 }
 
-// gnuplot's messages go to our stderr, except the gif terminal's frame count, which is chatter.
-const char* const kGnuplot =
-    "gnuplot 2>&1 >/dev/null | { grep -v ' frames in animation sequence$' >&2 || true; }";
+// gnuplot runs in a scratch folder (below), so that no user path enters a script; the folder reaches the
+// shell as one quoted word (absolute: a relative one would be looked up in CDPATH). gnuplot's messages go to
+// our stderr, except the gif terminal's frame count, which is chatter.
+std::string gnuplot_command(const fs::path& folder) {
+  return "cd " + shell_quoted(fs::absolute(folder).string()) +
+         " && gnuplot 2>&1 >/dev/null | { grep -v ' frames in animation sequence$' >&2 || true; }";
+}
 
-// One terminal's rendering, running in its own gnuplot process into a temporary file. gnuplot writes
-// through a descriptor it inherits (/dev/fd/N), never by name: after Ctrl-C removed the temporary, a
-// gnuplot that is still starting up then cannot create it again and leave it behind.
+// gnuplot's working folder for one render(): links named as the figures' data files and scripts to wherever
+// their content is now (the temporaries of an OutputRun before its commit), removed once gnuplot is done.
+class ScriptFolder {
+ public:
+  ScriptFolder(const fs::path& dir, const std::vector<Figure>& figures) : folder_(make_folder(dir)) {
+    for (const Figure& f : figures) {
+      for (const DataFile& d : f.data) link(dir / d.name);
+      link(dir / (f.name + ".gp"));
+    }
+  }
+  const fs::path& path() const { return folder_.path(); }
+
+ private:
+  static TrackedFile make_folder(const fs::path& dir) {
+    const fs::path folder = temporary_sibling(dir / "gnuplot");
+    std::error_code ec;
+    fs::create_directory(folder, ec);  // a failure shows as figures not drawn: nothing to load
+    return TrackedFile(folder);
+  }
+  void link(const fs::path& file) {
+    const fs::path name = folder_.path() / file.filename();
+    std::error_code ec;
+    fs::create_symlink(fs::absolute(current_content(file)), name, ec);
+    if (!ec) links_.emplace_back(name);
+  }
+
+  TrackedFile folder_;              // removed after the links in it
+  std::vector<TrackedFile> links_;
+};
+
+// One terminal's rendering, running in its own gnuplot process into a temporary file that is committed with
+// the data (at the end of an OutputRun). gnuplot writes through a descriptor it inherits (/dev/fd/N), never
+// by name: after Ctrl-C removed the temporary, a gnuplot that is still starting up then cannot create it
+// again and leave it behind.
 class Rendering {
  public:
-  Rendering(const fs::path& dir, const Figure& f, const std::string& terminal, const std::string& ext)
-      : tmp_(dir / (f.name + ext)),
-        fd_(::open(tmp_.path().c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644)) {
+  Rendering(const fs::path& dir, const ScriptFolder& sources, const Figure& f, const std::string& terminal,
+            const std::string& ext)
+      : file_(dir / (f.name + ext)),
+        fd_(::open(file_.path().c_str(), O_WRONLY | O_CREAT | (file_.direct() ? O_APPEND : O_TRUNC), 0644)) {
     if (fd_ < 0) return;  // nothing to render into: finish() reports it
-    gnuplot_ = std::make_unique<Gnuplot>(kGnuplot);
-    *gnuplot_ << "cd '" << dir.string() << "'\n"
-              << "set terminal " << terminal << " size " << f.width << "," << f.height << "\n"
+    gnuplot_ = std::make_unique<Gnuplot>(gnuplot_command(sources.path()));
+    *gnuplot_ << "set terminal " << terminal << " size " << f.width << "," << f.height << "\n"
               << "set output '/dev/fd/" << fd_ << "'\n"
-              << "load '" << f.name << ".gp'\n"
+              << "load " << gnuplot_quoted(f.name + ".gp") << "\n"
               << "set output\n";
     gnuplot_->flush();
   }
@@ -53,8 +89,8 @@ class Rendering {
     gnuplot_.reset();
     if (fd_ < 0) return false;
     std::error_code ec;
-    if (!fs::exists(tmp_.path()) || fs::file_size(tmp_.path(), ec) == 0) return false;
-    tmp_.commit();
+    if (!fs::exists(file_.path()) || fs::file_size(file_.path(), ec) == 0) return false;
+    file_.commit();
     return true;
   }
   ~Rendering() {
@@ -65,7 +101,7 @@ class Rendering {
   Rendering& operator=(const Rendering&) = delete;
 
  private:
-  TemporaryFile tmp_;
+  StagedFile file_;
   int fd_;
   std::unique_ptr<Gnuplot> gnuplot_;
 };
@@ -79,10 +115,12 @@ bool render(const fs::path& dir, const Figure& figure) { return render(dir, std:
 namespace {
 
 void write_sources(const fs::path& dir, const Figure& f) {
+  // Quoted first: a name that gnuplot cannot read is refused before anything is written or run.
+  const std::string load = "load " + gnuplot_quoted(f.name + ".gp");
   for (const DataFile& d : f.data) write_file_atomically(dir / d.name, d.content);
   write_file_atomically(dir / (f.name + ".gp"),
-                        "# " + f.name + ": choose a terminal and output, then `load '" + f.name + ".gp'`\n" +
-                            figure_preamble() + f.script);
+                        "# " + f.name + ": choose a terminal and output, then `" + load + "`\n" + figure_preamble() +
+                            f.script);
 }
 
 }  // namespace
@@ -91,11 +129,12 @@ bool render(const fs::path& dir, const std::vector<Figure>& figures) {
   for (const Figure& f : figures) write_sources(dir, f);
   if (!g_rendering || !gnuplot_available()) return false;
   // Every figure's PNG and SVG render concurrently, one gnuplot each.
+  const ScriptFolder sources(dir, figures);
   std::vector<std::unique_ptr<Rendering>> renderings;
   for (const Figure& f : figures) {
-    renderings.push_back(std::make_unique<Rendering>(dir, f, "pngcairo enhanced font 'Sans,12'", ".png"));
-    renderings.push_back(
-        std::make_unique<Rendering>(dir, f, "svg enhanced font 'Sans,12' background rgb 'white'", ".svg"));
+    renderings.push_back(std::make_unique<Rendering>(dir, sources, f, "pngcairo enhanced font 'Sans,12'", ".png"));
+    renderings.push_back(std::make_unique<Rendering>(dir, sources, f,
+                                                     "svg enhanced font 'Sans,12' background rgb 'white'", ".svg"));
   }
   bool all_done = true;
   for (const auto& r : renderings) all_done = r->finish() && all_done;
@@ -105,7 +144,8 @@ bool render(const fs::path& dir, const std::vector<Figure>& figures) {
 bool render_animation(const fs::path& dir, const Figure& animation, int delay) {
   write_sources(dir, animation);
   if (!g_rendering || !gnuplot_available()) return false;
-  Rendering gif(dir, animation, "gif animate delay " + std::to_string(delay) + " font 'Sans,11'", ".gif");
+  const ScriptFolder sources(dir, {animation});
+  Rendering gif(dir, sources, animation, "gif animate delay " + std::to_string(delay) + " font 'Sans,11'", ".gif");
   return gif.finish();
 }
 

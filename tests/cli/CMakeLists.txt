@@ -14,3 +14,8 @@ endif()
 # simulate with hostile input: ranges, refused work, bounded files, the step cap.
 add_test(NAME cli.simulate_bounds COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/simulate_test.sh $<TARGET_FILE:helicoseir>)
 set_tests_properties(cli.simulate_bounds PROPERTIES TIMEOUT 600)
+
+# What happens to files: hostile output paths, symlinks, FIFOs and devices, long names, the folder lock,
+# signals during a run (never a mix of two runs' files, never a temporary left).
+add_test(NAME cli.files COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/files_test.sh $<TARGET_FILE:helicoseir>)
+set_tests_properties(cli.files PROPERTIES TIMEOUT 600)

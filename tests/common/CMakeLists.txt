@@ -1,1 +1,1 @@
-helicoseir_add_test(test_common AtomicFileTest.cpp FormatTest.cpp)
+helicoseir_add_test(test_common AtomicFileTest.cpp FormatTest.cpp OutputRunTest.cpp)

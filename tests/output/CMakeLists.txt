@@ -1,0 +1,1 @@
+helicoseir_add_test(test_output FigureTest.cpp QuotingTest.cpp)
