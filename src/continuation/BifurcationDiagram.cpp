@@ -21,8 +21,10 @@ constexpr double kVerticalStart = 1.0;
 constexpr double kSeedRadius = 1e-3;
 constexpr double kSeedSlope = 0.06;
 // Mode n's branch has n - 1 nodes whose features shrink like 1/n: the steps (in y and log alpha) are
-// capped at kStepTimesMode / n, at most 0.1 (also the resolution of the drawn curves, modes 1 to 5).
-constexpr double kStepTimesMode = 0.5;
+// capped at kStepTimesMode / n, at most 0.1 (also the resolution of the drawn curves). From mode 21 on the
+// cap saves the steps that the node-count check would reject (modes 1-60 to alpha 1e4: 2575 points;
+// 3321 with 1 / n, 2354 but as much time with no cap, spent in rejected steps).
+constexpr double kStepTimesMode = 2.0;
 // Within this relative distance of alpha_n the direct residual gives the amplitude to about
 // 1e-13 / (2 distance) only (worse than 5e-12): labels there are solved by the shooting solver's own
 // solve(), which switches to its onset formulation right above alpha_n, so that `diagram --at` and
