@@ -11,7 +11,10 @@ namespace helicoseir::linear {
 
 double bessel_zero_j0(int n) {
   if (n < 1) throw InputError("mode " + std::to_string(n) + " does not exist: modes start at 1");
-  return gsl_sf_bessel_zero_J0(static_cast<unsigned>(n));
+  // GSL's zeros are several ulps off (j02 = 5.5200781102863044, the zero is ...3106): one Newton step on J0
+  // (J0' = -J1) brings them to the rounding of the true zero.
+  const double j = gsl_sf_bessel_zero_J0(static_cast<unsigned>(n));
+  return j + gsl_sf_bessel_J0(j) / gsl_sf_bessel_J1(j);
 }
 
 double critical_alpha(int n) {

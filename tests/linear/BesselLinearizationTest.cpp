@@ -13,6 +13,18 @@ namespace {
 constexpr double kTabulatedJ0Zeros[] = {2.404825557695773, 5.520078110286311, 8.653727912911012,
                                         11.79153443901428, 14.93091770848779};
 
+// The same zeros to 30 digits (mpmath's besseljzero, an arbitrary-precision computation independent of GSL),
+// rounded to 17: the tool promises them to the rounding of a double.
+constexpr double kExactJ0Zeros[] = {2.4048255576957728, 5.5200781102863106, 8.6537279129110122,
+                                    11.791534439014282, 14.930917708487786};
+
+TEST(BesselLinearization, ZerosAreCorrectlyRounded) {
+  // GSL's own zeros are up to 6 ulps off (j02 = 5.5200781102863044); the polished ones within one ulp.
+  for (int n = 1; n <= 5; ++n) {
+    EXPECT_NEAR(bessel_zero_j0(n), kExactJ0Zeros[n - 1], 2.3e-16 * kExactJ0Zeros[n - 1]) << "n = " << n;
+  }
+}
+
 TEST(BesselLinearization, ZerosMatchTabulatedValues) {
   for (int n = 1; n <= 5; ++n) {
     EXPECT_NEAR(bessel_zero_j0(n), kTabulatedJ0Zeros[n - 1], 1e-14 * kTabulatedJ0Zeros[n - 1]);

@@ -36,8 +36,8 @@ ShootingSolver solver_with_accuracy(double accuracy) {
 }
 
 TEST(OnsetFormulation, SolveNearEachBranchPointAgreesWithLongDoubleShooting) {
-  // 1e-6 above alpha_n the error bound is 2e-10 to 4e-10 (see below): the solver is allowed that much, the
-  // answer is then checked against 1e-10.
+  // 1e-6 above alpha_n the error bound is 2e-10 to 4e-10 (see below): the solver is allowed that much, and
+  // the answer is checked against 4e-10 there, against 1e-10 from 1e-5 on.
   const ShootingSolver solver = solver_with_accuracy(1e-9);
   for (int n = 1; n <= 3; ++n) {
     const double critical = linear::critical_alpha(n);
@@ -46,7 +46,8 @@ TEST(OnsetFormulation, SolveNearEachBranchPointAgreesWithLongDoubleShooting) {
       const Equilibrium e = solver.solve(alpha, n);
       const Real reference = long_double_root(alpha, e.tau_free) / alpha;
       EXPECT_EQ(e.mode, n);
-      EXPECT_NEAR(e.y_free, double(reference), 1e-10 * double(reference)) << "mode " << n << " distance " << distance;
+      const double tolerance = distance < 1e-5 ? 4e-10 : 1e-10;
+      EXPECT_NEAR(e.y_free, double(reference), tolerance * double(reference)) << "mode " << n << " distance " << distance;
     }
   }
 }
