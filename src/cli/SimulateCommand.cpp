@@ -281,13 +281,16 @@ int run_simulate(const SimulateOptions& o) {
 
 void register_simulate(CLI::App& app, Action& action) {
   auto o = std::make_shared<SimulateOptions>();
-  auto* cmd = app.add_subcommand("simulate",
-                                 "Damped rotating-frame dynamics of the ANCF chain from an equilibrium form (paper "
-                                 "Figs. 4 and 5): frames, history, trajectory CSV, summary.json. History every "
-                                 "0.01 s; trajectory.csv every 0.01 s up to 50000 nodes in all (1515 positions of "
-                                 "32 elements), evenly thinned beyond; a run needing more than 5e6 steps x "
-                                 "elements is refused, one taking more than 10000 + 20000 T steps (at most 1e7 / "
-                                 "elements) stops with exit 3");
+  const dynamics::WorkLimits limits;  // the defaults, stated from the values the run uses
+  auto* cmd = app.add_subcommand(
+      "simulate", "Damped rotating-frame dynamics of the ANCF chain from an equilibrium form (paper Figs. 4 and 5): "
+                  "frames, history, trajectory CSV, summary.json. History every 0.01 s; trajectory.csv every 0.01 s "
+                  "up to " + format_number(limits.max_configuration_nodes) + " nodes in all (1515 positions of 32 "
+                  "elements), evenly thinned beyond; a run needing more than " +
+                  format_number(0.5 * limits.max_element_steps, 3) + " steps x elements is refused, one taking more "
+                  "than " + std::to_string(limits.base_steps) + " + " + format_number(limits.steps_per_time) +
+                  " steps per simulated second (at most " + format_number(limits.max_element_steps, 3) +
+                  " / elements) stops with exit 3");
   o->input.add_options(cmd);
   cmd->add_option("--mode", o->mode, "start form n, 1 to 1000 (default 2); needs alpha > alpha_n")
       ->transform(integer_in(1, 1000));
