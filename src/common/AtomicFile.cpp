@@ -95,12 +95,15 @@ int create_new_file(const fs::path& path) {
 }
 
 // A new file at `path` for the output named `named`, removed with the returned object unless renamed.
+// Tracked before it exists: a signal is delivered as open() returns, and must find the file registered.
 TrackedFile new_tracked_file(const fs::path& path, const fs::path& named) {
+  TrackedFile file(path);
   if (const int error = create_new_file(path)) {
+    file.disown();  // not ours to remove: it did not come into being, or someone else made it
     throw InputError("cannot write '" + named.string() + "' in the folder '" + folder_of(path).string() +
                      "': " + std::strerror(error));
   }
-  return TrackedFile(path);
+  return file;
 }
 
 }  // namespace
@@ -182,11 +185,11 @@ void ensure_writable_directory(const fs::path& dir) {
     throw InputError("--out '" + dir.string() + "' is not a folder that can be created: " + ec.message());
   }
   // Creating a file is the proof: permission bits do not tell (root, read-only mounts, /proc).
-  const fs::path probe = temporary_sibling(dir / "write-probe");
-  if (const int error = create_new_file(probe)) {
-    throw InputError("--out '" + dir.string() + "' is not writable (" + std::strerror(error) + ")");
+  try {
+    new_tracked_file(temporary_sibling(dir / "write-probe"), dir);
+  } catch (const InputError& e) {
+    throw InputError("--out '" + dir.string() + "' is not writable: " + e.what());
   }
-  const TrackedFile remove_probe(probe);
 }
 
 void ensure_writable_file(const fs::path& path) {

@@ -84,6 +84,10 @@ void TrackedFile::rename_to(const fs::path& target) {
   if (::rename(path_.c_str(), target.c_str()) != 0) {
     throw InputError("cannot replace '" + target.string() + "': " + std::strerror(errno));
   }
+  disown();
+}
+
+void TrackedFile::disown() {
   release(slot_);
   slot_ = -1;
 }

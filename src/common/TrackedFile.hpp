@@ -20,6 +20,8 @@ class TrackedFile {
   const std::filesystem::path& path() const { return path_; }
   // Renames the file over `target` and stops tracking it; throws InputError when the rename fails.
   void rename_to(const std::filesystem::path& target);
+  // Stops tracking without removing the file.
+  void disown();
 
  private:
   std::filesystem::path path_;

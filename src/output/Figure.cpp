@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <fcntl.h>
 #include <memory>
+#include <sstream>
 #include <unistd.h>
 #include <gnuplot-iostream.h>
 
@@ -23,8 +24,17 @@ namespace {
 
 bool g_rendering = true;
 
+// Looked up in PATH by hand: std::system() would ignore SIGINT and SIGQUIT while its shell runs, so a Ctrl-C
+// at that moment would kill only the shell, and the run would go on and commit its data without figures.
 bool gnuplot_available() {
-  static const bool available = std::system("command -v gnuplot >/dev/null 2>&1") == 0;
+  static const bool available = [] {
+    const char* path = std::getenv("PATH");
+    std::istringstream dirs(path ? path : "");
+    for (std::string dir; std::getline(dirs, dir, ':');) {
+      if (::access(((dir.empty() ? fs::path(".") : fs::path(dir)) / "gnuplot").c_str(), X_OK) == 0) return true;
+    }
+    return false;
+  }();
   return available;
 }
 

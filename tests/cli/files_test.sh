@@ -6,31 +6,8 @@ set -u
 bin=$(realpath "$1")  # absolute: the hostile-name checks run from another folder
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-passed=0
-failed=0
-
-check() {  # check NAME EXPECTED_EXIT PATTERN -- ARGS...: exit code and a pattern in stderr+stdout
-  local name=$1 expected=$2 pattern=$3
-  shift 4
-  local output code
-  output=$("$bin" "$@" 2>&1)
-  code=$?
-  if [ "$code" -ne "$expected" ]; then
-    echo "FAIL $name: exit $code, expected $expected: $output" | head -c 600; echo
-    failed=$((failed + 1))
-  elif [ -n "$pattern" ] && ! grep -qE -- "$pattern" <<<"$output"; then
-    echo "FAIL $name: output lacks /$pattern/: $output" | head -c 600; echo
-    failed=$((failed + 1))
-  else
-    passed=$((passed + 1))
-  fi
-}
-
-expect() {  # expect NAME CONDITION...
-  local name=$1
-  shift
-  if "$@"; then passed=$((passed + 1)); else echo "FAIL $name"; failed=$((failed + 1)); fi
-}
+# shellcheck source=checks.sh
+source "$(dirname "${BASH_SOURCE[0]}")/checks.sh"
 
 no_temporaries() { test -z "$(find "$1" -name '.*.tmp.*' -o -name '.helicoseir.lock')"; }
 small_diagram=(diagram --modes 1 --alpha-max 5 --at 2 --quiet)
@@ -138,7 +115,7 @@ version_of() {  # version_of FOLDER: old, new or mixed
 }
 interrupted_old=0
 for sig in INT TERM HUP QUIT; do
-  for delay in 0.05 0.2 0.4 0.6 0.9; do
+  for delay in 0.03 0.05 0.08 0.12 0.2 0.4 0.6 0.9; do
     rm -rf "$work/run" && cp -r "$work/old" "$work/run"
     set -m  # own process group, signals not ignored, as a foreground job at a terminal
     "$bin" "${run_new[@]}" --out "$work/run" >/dev/null 2>&1 &
