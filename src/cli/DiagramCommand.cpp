@@ -12,6 +12,7 @@
 #include "common/Errors.hpp"
 #include "common/Format.hpp"
 #include "common/Progress.hpp"
+#include "linear/BesselLinearization.hpp"
 
 namespace helicoseir::cli {
 
@@ -215,7 +216,7 @@ void register_diagram(CLI::App& app, Action& action) {
   auto* cmd = app.add_subcommand("diagram",
                                  "Bifurcation diagram: vertical state, branch points, branches of the given modes "
                                  "traced by pseudo-arclength continuation, labelled points; CSV tables and figures");
-  cmd->add_option("--modes", options->modes, "modes to trace, N or N-M (default 1-5)")->check(mode_range(1, 60));
+  cmd->add_option("--modes", options->modes, "modes to trace, N or N-M (default 1-5)")->check(mode_range(1, linear::modes_below(kMaxAlpha)));
   auto* alpha_max = cmd->add_option("--alpha-max", options->alpha_max,
                                     "end of every branch, dimensionless alpha = omega^2 l / g; above alpha_M of "
                                     "the last mode, at most 1e4 (default 200)")

@@ -6,8 +6,9 @@ failed=0
 check() {  # check NAME EXPECTED_EXIT PATTERN -- ARGS...: exit code and a pattern in stderr+stdout
   local name=$1 expected=$2 pattern=$3
   shift 4
-  local output code
-  output=$("$bin" "$@" 2>&1)
+  local output code runner=()
+  [ -n "${limit:-}" ] && runner=(timeout "$limit")  # a script that sets `limit` bounds every command
+  output=$("${runner[@]}" "$bin" "$@" 2>&1)
   code=$?
   if [ "$code" -ne "$expected" ]; then
     echo "FAIL $name: exit $code, expected $expected: $output" | head -c 600; echo
@@ -19,6 +20,8 @@ check() {  # check NAME EXPECTED_EXIT PATTERN -- ARGS...: exit code and a patter
     passed=$((passed + 1))
   fi
 }
+
+exit_code() { "$@" >/dev/null 2>&1; echo $?; }  # exit_code COMMAND...: its exit code
 
 expect() {  # expect NAME CONDITION...
   local name=$1

@@ -4,33 +4,7 @@ set -u
 bin=$1
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-passed=0
-failed=0
-
-check() {  # check NAME EXPECTED_EXIT PATTERN -- ARGS...: exit code and a pattern in stderr+stdout
-  local name=$1 expected=$2 pattern=$3
-  shift 4
-  local output code
-  output=$("$bin" "$@" 2>&1)
-  code=$?
-  if [ "$code" -ne "$expected" ]; then
-    echo "FAIL $name: exit $code, expected $expected: $output" | head -c 600; echo
-    failed=$((failed + 1))
-  elif [ -n "$pattern" ] && ! grep -qE -- "$pattern" <<<"$output"; then
-    echo "FAIL $name: output lacks /$pattern/: $output" | head -c 600; echo
-    failed=$((failed + 1))
-  else
-    passed=$((passed + 1))
-  fi
-}
-
-exit_code() { "$@" >/dev/null 2>&1; echo $?; }  # exit_code COMMAND...: its exit code
-
-expect() {  # expect NAME CONDITION...
-  local name=$1
-  shift
-  if "$@"; then passed=$((passed + 1)); else echo "FAIL $name"; failed=$((failed + 1)); fi
-}
+source "$(dirname "$0")/checks.sh"
 
 # Help and version on every command.
 check version 0 "helicoseir [0-9]" -- --version
@@ -95,10 +69,10 @@ check "samples 1" 2 "--samples: 1 is out of range; valid: an integer from 2 to 1
 check "gravity 0" 2 "--gravity: 0 is out of range" -- solve --omega 12 --gravity 0 --mode 1
 check "shape is a folder" 2 "cannot write '$work': it is a folder" -- solve --alpha 10 --mode 1 --shape "$work"
 check "shape folder missing" 2 "the folder '$work/none' does not exist" -- solve --alpha 10 --mode 1 --shape "$work/none/s.csv"
-check "diagram modes 3-1" 2 "--modes: '3-1' is not a range of modes; valid: N or N-M with 1 <= N <= M <= 60" -- diagram --modes 3-1
+check "diagram modes 3-1" 2 "--modes: '3-1' is not a range of modes; valid: N or N-M with 1 <= N <= M <= 63" -- diagram --modes 3-1
 check "diagram modes 0" 2 "--modes: 0 is out of range; valid: N or N-M" -- diagram --modes 0
 check "diagram modes 1-" 2 "--modes: '1-' is not a range of modes" -- diagram --modes 1-
-check "diagram modes > 60" 2 "--modes: 1-61 is out of range; valid: N or N-M with 1 <= N <= M <= 60" -- diagram --modes 1-61
+check "diagram modes > 63" 2 "--modes: 1-64 is out of range; valid: N or N-M with 1 <= N <= M <= 63" -- diagram --modes 1-64
 check "stability modes > 50" 2 "--modes: 1-51 is out of range; valid: N or N-M with 1 <= N <= M <= 50" -- stability --modes 1-51
 check "diagram alpha-max abc" 2 "--alpha-max: 'abc' is not a number in decimal notation; valid: alpha_M" -- diagram --modes 1 --alpha-max abc
 check "diagram alpha-max < alpha_M" 2 "alpha-max = 5 is out of range: mode 2 needs alpha-max in \(alpha_2 = 7.6178" -- diagram --modes 2 --alpha-max 5
