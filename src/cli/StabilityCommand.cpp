@@ -34,11 +34,6 @@ void exclude_each_other(const std::vector<CLI::Option*>& one, const std::vector<
   }
 }
 
-ancf::EquilibriumStability analyze_point(double alpha, int mode, const ancf::AnalysisOptions& analysis) {
-  if (mode == 0) return ancf::analyze_vertical(alpha, analysis);
-  return ancf::analyze_equilibrium(shooting::ShootingSolver().solve(alpha, mode), analysis);
-}
-
 // Eigenvalues in SI (1/s^2): lambda g / l.
 double si_eigenvalue(double lambda, const PhysicalScales& scales) { return lambda * scales.gravity / scales.length; }
 
@@ -101,7 +96,7 @@ std::string flags(const ancf::EquilibriumStability& p) {
 int run_point(const StabilityOptions& o) {
   const ancf::AnalysisOptions analysis = analysis_options(o);
   const double alpha = o.input.resolved_alpha();
-  const ancf::EquilibriumStability r = analyze_point(alpha, *o.mode, analysis);
+  const ancf::EquilibriumStability r = ancf::analyze_mode(alpha, *o.mode, analysis);
   // Locking of the default element is a numerical failure; with --pointwise-strain it is what was asked for.
   if (!o.pointwise_strain && flags(r).find("locking") != std::string::npos) {
     throw ConvergenceError("the ANCF equilibrium at alpha = " + format_number(alpha, 6) + ", mode " +
@@ -423,6 +418,7 @@ ancf::AnalysisOptions analysis_options(const StabilityOptions& o) {
   a.axial_stiffness = o.ea / force;
   a.bending_stiffness = o.ei / (force * o.input.scales.length * o.input.scales.length);
   a.stability.eigenvalues = o.eigenvalues;
+  a.shooting.accuracy = o.accuracy;
   if (o.pointwise_strain) a.discretization.strain_degree = ancf::Discretization::kPointwiseStrain;
   a.validate();
   return a;
@@ -432,7 +428,7 @@ void write_stability_outputs(const std::string& dir, const std::vector<ancf::Bra
                              const StabilityOptions& o) {
   const ancf::AnalysisOptions analysis = analysis_options(o);
   std::vector<ancf::EquilibriumStability> cases;
-  for (const PaperCase& c : kPaperCases) cases.push_back(analyze_point(c.alpha, c.mode, analysis));
+  for (const PaperCase& c : kPaperCases) cases.push_back(ancf::analyze_mode(c.alpha, c.mode, analysis));
   const std::string csv = stability_csv(branches, o);
   output::render(dir, {eigenvalue_figure(branches, csv, o), diagram_figure(branches),
                        unstable_modes_figure(cases, analysis)});
@@ -470,6 +466,10 @@ void register_stability(CLI::App& app, Action& action) {
                      ->transform(integer_in(1, 10000));
   cmd->add_option("--elements", o->elements, "ANCF elements, 1 to 100000 (default 64; 256 above alpha = 100, where high modes turn sharply)")->transform(integer_in(1, 100000));
   cmd->add_option("--ea", o->ea, "axial stiffness EA/(mu g l), default 1e6; EA in N with --density")->transform(kPositive);
+  cmd->add_option("--accuracy", o->accuracy,
+                  "relative accuracy of the shooting seed's y_free, else exit 3 (default 1e-8); it matters only "
+                  "within about 1e-7 (relative) above alpha_n, where y_free inherits the rounding of alpha")
+      ->transform(number_in(0.0, 1.0, "0 < accuracy <= 1"));
   cmd->add_option("--ei", o->ei, "bending stiffness EI/(mu g l^3), default 0; EI in N m^2 with --density")
       ->transform(number_at_least(0.0, ">= 0"));
   cmd->add_option("--density", o->density, "linear density mu in kg/m: --ea and --ei become SI")->transform(kPositive);

@@ -24,6 +24,7 @@ struct StabilityOptions {
   double ei = 0.0;                   // EI / (mu g l^3), or EI in N m^2 with --density
   std::optional<double> density;     // mu in kg/m: makes --ea and --ei SI
   int eigenvalues = 6;
+  double accuracy = ancf::seed_shooting_options().accuracy;  // of the shooting seed's y_free
   bool pointwise_strain = false;     // the locking-prone plain Green strain, for comparison
   bool json = false;
   std::string out = ".";
