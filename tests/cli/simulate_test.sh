@@ -7,32 +7,9 @@ set -u
 bin=$1
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-passed=0
-failed=0
-limit=120  # s per command: generous for the sanitizer build; the hostile ones used to run for ever
-
-check() {  # check NAME EXPECTED_EXIT PATTERN -- ARGS...: exit code and a pattern in stderr+stdout
-  local name=$1 expected=$2 pattern=$3
-  shift 4
-  local output code
-  output=$(timeout "$limit" "$bin" "$@" 2>&1)
-  code=$?
-  if [ "$code" -ne "$expected" ]; then
-    echo "FAIL $name: exit $code, expected $expected: $output" | head -c 600; echo
-    failed=$((failed + 1))
-  elif [ -n "$pattern" ] && ! grep -qE -- "$pattern" <<<"$output"; then
-    echo "FAIL $name: output lacks /$pattern/: $output" | head -c 600; echo
-    failed=$((failed + 1))
-  else
-    passed=$((passed + 1))
-  fi
-}
-
-expect() {  # expect NAME CONDITION...
-  local name=$1
-  shift
-  if "$@"; then passed=$((passed + 1)); else echo "FAIL $name"; failed=$((failed + 1)); fi
-}
+limit=120  # s per command (checks.sh runs each under timeout): ample for the sanitizer build
+# shellcheck source=checks.sh
+source "$(dirname "${BASH_SOURCE[0]}")/checks.sh"
 
 frames_in() {  # frames_in FILE: number of distinct times in a centerline CSV
   tail -n +2 "$1" | cut -d, -f1 | grep -v '^$' | uniq | wc -l
