@@ -191,6 +191,7 @@ int run_diagram(const DiagramOptions& o) {
   settings.last_mode = last;
   settings.alpha_max = o.omega_max ? o.input.alpha_from_si("--omega-max", *o.omega_max) : o.alpha_max;
   settings.labels = o.at;
+  settings.shooting.accuracy = o.accuracy;
   for (const double omega : o.at_omega) settings.labels.push_back(o.input.alpha_from_si("--at-omega", omega));
   validate_settings(settings, o);
   ensure_writable_directory(o.out);
@@ -224,6 +225,10 @@ void register_diagram(CLI::App& app, Action& action) {
   auto* omega_max = cmd->add_option("--omega-max", options->omega_max,
                                     "end of every branch as omega in rad/s (> 0), with --length, --gravity")
                         ->transform(kPositive);
+  cmd->add_option("--accuracy", options->accuracy,
+                  "relative accuracy a label's y_free must reach, else exit 3; it matters only within about 1e-5 "
+                  "(relative) above alpha_n, where y_free inherits the rounding of alpha (default 1e-10)")
+      ->transform(number_in(0.0, 1.0, "0 < accuracy <= 1"));
   auto* at = cmd->add_option("--at", options->at,
                              "labelled points (UZ): comma-separated alpha values, each in (alpha_N, alpha-max]")
                  ->delimiter(',')

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cli/PhysicalInput.hpp"
+#include "shooting/ShootingSolver.hpp"
 #include "continuation/BifurcationDiagram.hpp"
 #include "output/Figure.hpp"
 
@@ -22,6 +23,7 @@ struct DiagramOptions {
   std::vector<double> at_omega;
   PhysicalInput input;
   bool log_alpha = false;
+  double accuracy = shooting::ShootingOptions{}.accuracy;  // of labels' y_free right above alpha_n
   std::string out = ".";
   bool quiet = false;
 };

@@ -53,7 +53,7 @@ void register_solve(CLI::App& app, Action& action) {
   cmd->add_option("--accuracy", options->accuracy,
                   "relative accuracy y_free must reach, else exit 3; it matters only within about 1e-5 (relative) "
                   "above alpha_n, where y_free inherits the rounding of alpha (default 1e-10)")
-      ->transform(number_in(0.0, 0.1, "0 < accuracy <= 0.1"));
+      ->transform(number_in(0.0, 1.0, "0 < accuracy <= 1"));
   cmd->callback([options, &action] { action = [options] { return run_solve(*options); }; });
 }
 

@@ -202,7 +202,7 @@ double ShootingSolver::onset_mode_root(double alpha, int mode) const {
     msg << "alpha lies only " << alpha / critical - 1.0 << " (relative) above alpha_" << mode
         << ": there y_free ~ sqrt(alpha - alpha_" << mode << ") is determined only to " << root.relative_error
         << " relative, by the rounding of alpha to a double (the required accuracy is " << options_.accuracy;
-    msg.precision(15);
+    msg.precision(17);
     msg << "); y_free = " << root.tau0 / alpha << " to that accuracy. Accept it by raising the accuracy bound"
         << " (--accuracy), or choose an alpha farther from alpha_" << mode << " = " << critical;
     throw ConvergenceError(msg.str());

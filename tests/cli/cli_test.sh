@@ -266,6 +266,10 @@ check "stability 4e-15 above alpha_1" 0 '"unstable_count": 0' -- stability --alp
 check "stability 4e-15 above alpha_1 needs --accuracy" 3 "determined only to 0.155 relative.*--accuracy" -- stability --alpha 1.4457964907367 --mode 1 --json
 check "solve 1e-9 above alpha_10 refuses" 3 "determined only to [0-9.e-]+ relative" -- solve --alpha 234.61977860354335 --mode 10 --json
 check "solve 1e-9 above alpha_10 on request" 0 '"y_free": 9.354' -- solve --alpha 234.61977860354335 --mode 10 --accuracy 1e-5 --json
+check "diagram label 3e-15 above alpha_1 refused" 3 "labelled point alpha = 1.4457964907367 on mode 1 cannot be given" -- diagram --modes 1 --alpha-max 5 --at 1.4457964907367 --out "$work/dl" --no-figures
+check "diagram label on request" 0 "1 UZ" -- diagram --modes 1 --alpha-max 5 --at 1.4457964907367 --accuracy 0.5 --out "$work/dl" --no-figures
+expect "diagram label = solve" test "$(grep '^UZ' "$work/dl/special_points.csv" | cut -d, -f5)" = \
+  "$("$bin" solve --alpha 1.4457964907367 --mode 1 --accuracy 0.5 --json | sed -n 's/.*"y_free": \([^,]*\),/\1/p')"
 check "stability mode 4 at alpha 130" 0 '"unstable_count": 3' -- stability --alpha 130 --mode 4 --elements 64 --json
 check "stability mode 5 at alpha 200" 0 '"unstable_count": 4' -- stability --alpha 200 --mode 5 --elements 256 --json
 check "stability stiff mode absent" 3 "may not exist at this alpha" -- stability --alpha 14.7 --mode 2 --ei 16 --json
