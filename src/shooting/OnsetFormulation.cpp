@@ -4,15 +4,11 @@
 #include <cmath>
 #include <cstdint>
 #include <sstream>
-// See ShootingSolver.cpp: GCC 12 warns about the Fehlberg stepper's scratch arrays inside Boost.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#include <boost/numeric/odeint.hpp>
-#pragma GCC diagnostic pop
 #include <boost/math/tools/toms748_solve.hpp>
 
 #include "common/Errors.hpp"
 #include "linear/BesselLinearization.hpp"
+#include "shooting/Odeint.hpp"
 
 namespace helicoseir::shooting {
 namespace odeint = boost::numeric::odeint;

@@ -2,17 +2,12 @@
 
 #include <algorithm>
 #include <array>
-// GCC 12 warns that the Fehlberg stepper's scratch arrays are copied uninitialized when the controlled
-// stepper is built; they are overwritten before any use, so the warning is silenced for the header only.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#include <boost/numeric/odeint.hpp>
-#pragma GCC diagnostic pop
 #include <cmath>
 #include <sstream>
 
 #include "common/Errors.hpp"
 #include "linear/BesselLinearization.hpp"
+#include "shooting/Odeint.hpp"
 #include "shooting/FreeEndSeries.hpp"
 #include "shooting/OnsetFormulation.hpp"
 

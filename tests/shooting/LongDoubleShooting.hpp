@@ -4,10 +4,8 @@
 // the equation alone, without the library's series or onset formulation.
 #include <array>
 #include <cmath>
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#include <boost/numeric/odeint.hpp>
-#pragma GCC diagnostic pop
+
+#include "shooting/Odeint.hpp"
 
 namespace helicoseir::testing {
 
