@@ -62,6 +62,7 @@ void check_tensions(const CableModel<2>& model, const Eigen::VectorXd& q,
   const bool deviates = options.bending_stiffness > 0.0
                             ? out.min_tension < -options.tension_tolerance * max_continuum
                             : out.max_tension_error > options.tension_tolerance;
+  out.locking_suspected = deviates;
   if (deviates) {
     out.warnings.push_back("locking suspected: quadrature-point tensions differ from the continuum tension by up to " +
                            format_number(out.max_tension_error, 4) + " of its maximum (min tension " +
@@ -70,16 +71,13 @@ void check_tensions(const CableModel<2>& model, const Eigen::VectorXd& q,
   }
 }
 
+// (A wrong node count of a mode never gets here: check_on_branch refuses it.)
 void check_modal(EquilibriumStability& out) {
-  if (!out.modal.counts_agree()) {
+  out.count_mismatch = !out.modal.counts_agree();
+  if (out.count_mismatch) {
     out.warnings.push_back("the eigen-solver finds " + std::to_string(out.modal.unstable_count) +
                            " negative eigenvalues, the LDL^T inertia " +
                            std::to_string(out.modal.inertia_unstable));
-  }
-  if (out.mode > 0 && out.interior_sign_changes != out.mode - 1) {
-    out.warnings.push_back("the discrete equilibrium has " + std::to_string(out.interior_sign_changes) +
-                           " sign changes of y, mode " + std::to_string(out.mode) + " has " +
-                           std::to_string(out.mode - 1));
   }
 }
 

@@ -57,6 +57,8 @@ struct EquilibriumStability {
   double max_tension_error = 0.0;    // max |T_h - T| / max T over the quadrature points
   int interior_sign_changes = 0;     // of y at the nodes (top excluded): mode - 1 if the shape is right
   ModalResult modal;
+  bool locking_suspected = false;    // quadrature-point tensions off the continuum's (see tension_tolerance)
+  bool count_mismatch = false;       // Spectra's negative eigenvalues differ from the LDL^T inertia
   int newton_iterations = 0;
   int ea_stages = 0;
   double statics_seconds = 0.0;      // Newton (without the shooting solve)

@@ -85,11 +85,8 @@ std::string flags(const ancf::EquilibriumStability& p) {
     if (!f.empty()) f.push_back(';');
     f.append(flag);
   };
-  for (const auto& w : p.warnings) {
-    if (w.find("locking") != std::string::npos) add("locking");
-    if (w.find("eigen-solver") != std::string::npos) add("count_mismatch");
-    if (w.find("sign changes") != std::string::npos) add("shape_mismatch");
-  }
+  if (p.locking_suspected) add("locking");
+  if (p.count_mismatch) add("count_mismatch");
   return f;
 }
 
@@ -98,7 +95,7 @@ int run_point(const StabilityOptions& o) {
   const double alpha = o.input.resolved_alpha();
   const ancf::EquilibriumStability r = ancf::analyze_mode(alpha, *o.mode, analysis);
   // Locking of the default element is a numerical failure; with --pointwise-strain it is what was asked for.
-  if (!o.pointwise_strain && flags(r).find("locking") != std::string::npos) {
+  if (!o.pointwise_strain && r.locking_suspected) {
     throw ConvergenceError("the ANCF equilibrium at alpha = " + format_number(alpha, 6) + ", mode " +
                            std::to_string(*o.mode) + " with " + std::to_string(analysis.elements) +
                            " elements is not trustworthy: " + r.warnings.front());
@@ -350,7 +347,7 @@ std::string report(const std::vector<ancf::BranchStability>& branches,
       << eigen_table(cases[i], o) << "\nShapes: [" << case_file(kPaperCases[i]) << "](" << case_file(kPaperCases[i])
       << ").\n\n";
   }
-  s << "## Checks\n\n" << flagged << " sweep point(s) carry warnings (locking, count or shape mismatch); see the "
+  s << "## Checks\n\n" << flagged << " sweep point(s) carry warnings (locking or a count mismatch); see the "
     << "flags column of stability.csv.\n";
   std::ostringstream failed;
   for (const auto& b : branches) {

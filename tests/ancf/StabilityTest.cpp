@@ -23,13 +23,6 @@ AnalysisOptions options_with(int elements, double ea = 1e6) {
   return o;
 }
 
-bool has_locking_warning(const EquilibriumStability& r) {
-  for (const auto& w : r.warnings) {
-    if (w.find("locking") != std::string::npos) return true;
-  }
-  return false;
-}
-
 TEST(ModalAnalysis, SolvesADiagonalPencilAndCountsNegativePivots) {
   // K = diag(-3, -1, 2, 5, ...), M = 2 I: eigenvalues K_ii / 2, two of them negative.
   const int n = 12;
@@ -122,7 +115,7 @@ TEST_P(ModeCount, ModeNHasNMinusOneUnstableDirections) {
   EXPECT_EQ(r.modal.unstable_count, c.mode - 1);
   EXPECT_EQ(r.modal.inertia_unstable, c.mode - 1);
   EXPECT_EQ(r.interior_sign_changes, c.mode - 1);
-  EXPECT_FALSE(has_locking_warning(r)) << r.warnings.front();
+  EXPECT_FALSE(r.locking_suspected) << r.warnings.front();
   EXPECT_GT(r.min_tension, 0.0);
   EXPECT_NEAR(r.y_free, e.y_free, 1e-4);
 }
@@ -140,12 +133,12 @@ TEST(Locking, PointwiseGreenStrainLocksAndIsFlagged) {
   locking.discretization.strain_degree = Discretization::kPointwiseStrain;
   const EquilibriumStability bad = analyze_equilibrium(e, locking);
   EXPECT_LT(bad.min_tension, -1.0);
-  EXPECT_TRUE(has_locking_warning(bad));
+  EXPECT_TRUE(bad.locking_suspected);
 
   const EquilibriumStability good = analyze_equilibrium(e, options_with(32, 1e7));
   EXPECT_GT(good.min_tension, 0.0);
   EXPECT_LT(good.max_tension_error, 0.02);
-  EXPECT_FALSE(has_locking_warning(good));
+  EXPECT_FALSE(good.locking_suspected);
   EXPECT_EQ(good.modal.unstable_count, 1);
 }
 
