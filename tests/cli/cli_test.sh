@@ -39,6 +39,8 @@ for row in "1 2.404825557695773" "2 5.520078110286311" "3 8.653727912911012"; do
   expect "critical json j0,$n = A&S to 5e-15" awk -v v="$(json_j0 "$n")" -v t="$tabulated" \
     'BEGIN { d = v / t - 1; exit !(v != "" && d < 5e-15 && d > -5e-15) }'
 done
+check "critical pitchfork" 0 '"onset_coefficient": 1.2183538267' -- critical --modes 1 --json
+check "critical pitchfork beyond 1e4 is null" 0 '"a2": null' -- critical --modes 64 --json
 "$bin" solve --alpha 14.7 --mode 2 --shape "$work/shape.csv" >/dev/null 2>&1
 expect "shape header" grep -qx "s,x,y,phi,tension" "$work/shape.csv"
 expect "shape rows" test "$(wc -l <"$work/shape.csv")" -eq 202
