@@ -177,7 +177,7 @@ namespace {
 constexpr double kOnsetDistance = 1e-2;
 
 // The discrete mode-n branch starts at alpha_n^h, not at alpha_n: its amplitude near onset is about
-// y_free sqrt((alpha - alpha_n^h) / (alpha - alpha_n)). Throws ConvergenceError when alpha <= alpha_n^h.
+// y_free sqrt((alpha - alpha_n^h) / (alpha - alpha_n)). Throws DiscreteModeAbsent when alpha <= alpha_n^h.
 struct DiscreteOnset {
   bool near = false;         // within kOnsetDistance of alpha_n
   double branch_point = 0.0;  // alpha_n^h when near
@@ -200,7 +200,6 @@ DiscreteOnset discrete_onset(const CableModel<2>& model, const shooting::Equilib
   }
   return {true, discrete, std::sqrt((e.alpha - discrete) / (e.alpha - critical))};
 }
-
 
 // Near alpha_n^h, Newton at fixed alpha falls onto the vertical state from any start off the discrete
 // branch. The branch is regular in its amplitude, so the start is found there: the statics with y_free
@@ -276,10 +275,6 @@ void warn_if_onset_shifted(EquilibriumStability& out, double discrete_branch_poi
                          format_number(out.y_free / out.y_free_shooting - 1.0, 3) + " (relative)");
 }
 
-}  // namespace
-
-namespace {
-
 CableModel<2> with_bending(const CableModel<2>& model, double ei) {
   CableParameters p = model.parameters();
   p.bending_stiffness = ei;
@@ -289,7 +284,7 @@ CableModel<2> with_bending(const CableModel<2>& model, double ei) {
 // The continuum seed has no bending stiffness, and a stiff cable's equilibrium lies far from it. Starting
 // from the EI = 0 discrete equilibrium, EI is raised tenfold per stage from 1e-4 of the target (a failed
 // stage is retried with the square root of its factor), each stage from the last one, until the target
-// EI. Throws ConvergenceError naming the largest EI reached: bending stiffness raises the branch points,
+// EI. Throws DiscreteModeAbsent naming the largest EI reached: bending stiffness raises the branch points,
 // so past some EI the mode may not exist at this alpha at all.
 Eigen::VectorXd continue_in_bending(const CableModel<2>& model, const shooting::Equilibrium& e,
                                     const AnalysisOptions& options) {
@@ -358,7 +353,8 @@ EquilibriumStability analyze_equilibrium(const CableModel<2>& model, const shoot
 
 EquilibriumStability analyze_equilibrium(const CableModel<2>& model, const shooting::Equilibrium& e,
                                          const AnalysisOptions& options, const Eigen::VectorXd& start) {
-  return analyze(model, start, e.shape, e.mode, e.y_free, options, discrete_onset(model, e, options).amplitude_ratio * e.y_free);
+  const double expected = discrete_onset(model, e, options).amplitude_ratio * e.y_free;
+  return analyze(model, start, e.shape, e.mode, e.y_free, options, expected);
 }
 
 EquilibriumStability analyze_vertical(double alpha, const AnalysisOptions& options) {
