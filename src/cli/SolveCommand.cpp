@@ -6,6 +6,7 @@
 #include "cli/Validators.hpp"
 #include "common/AtomicFile.hpp"
 #include "common/Format.hpp"
+#include "shooting/Nodes.hpp"
 #include "shooting/ShootingSolver.hpp"
 
 namespace helicoseir::cli {
@@ -20,6 +21,33 @@ struct SolveOptions {
   double accuracy = shooting::ShootingOptions{}.accuracy;
 };
 
+// The nodes of y from the top and, for each, the part below it as a helicoseir of its own.
+void add_nodes_json(nlohmann::ordered_json& j, const shooting::NodeStructure& nodes) {
+  j["nodes"] = nlohmann::ordered_json::array();
+  j["subchains"] = nlohmann::ordered_json::array();
+  for (const double s : nodes.nodes) j["nodes"].push_back(round_significant(s));
+  for (const shooting::Subchain& part : nodes.subchains) {
+    j["subchains"].push_back({{"node", round_significant(part.node)},
+                              {"length", round_significant(part.length)},
+                              {"alpha", round_significant(part.alpha)},
+                              {"mode", part.mode}});
+  }
+}
+
+// key = value lines; the subchains one per line, since a JSON array of objects is not readable there.
+void print_text(const nlohmann::ordered_json& j) {
+  for (const auto& [key, value] : j.items()) {
+    if (key != "subchains") {
+      std::cout << key << " = " << value << '\n';
+      continue;
+    }
+    for (const auto& part : value) {
+      std::cout << "subchain = node " << part["node"] << ", length " << part["length"] << ", alpha "
+                << part["alpha"] << ", mode " << part["mode"] << '\n';
+    }
+  }
+}
+
 int run_solve(const SolveOptions& o) {
   const double alpha = o.input.resolved_alpha();
   if (!o.shape_file.empty()) ensure_writable_file(o.shape_file);
@@ -31,10 +59,11 @@ int run_solve(const SolveOptions& o) {
   }
   nlohmann::ordered_json j = to_json(e);
   if (o.input.si_given()) j["si"] = to_si_json(e, o.input.scales);
+  add_nodes_json(j, shooting::find_nodes(shooting::ShootingSolver(shooting_options), e));
   if (o.json) {
     std::cout << dump(j);
   } else {
-    for (const auto& [key, value] : j.items()) std::cout << key << " = " << value << '\n';
+    print_text(j);
   }
   return 0;
 }

@@ -154,6 +154,30 @@ Equilibrium ShootingSolver::describe(double tau0, double alpha, int samples) con
   return e;
 }
 
+std::vector<std::array<double, 2>> ShootingSolver::slopes_at(double tau0, double alpha,
+                                                             const std::vector<double>& z) const {
+  const double z0 = start_point(options_, alpha);
+  const FreeEndSeries series(tau0, alpha, options_.series_order);
+  std::vector<std::array<double, 2>> result(z.size());
+  std::size_t next = 0;
+  for (; next < z.size() && z[next] <= z0; ++next) {
+    const State s = series_state(series, z[next]);
+    result[next] = {s[0], s[1]};
+  }
+  if (next == z.size()) return result;
+  std::vector<double> times{z0};
+  times.insert(times.end(), z.begin() + static_cast<std::ptrdiff_t>(next), z.end());
+  State x = series_state(series, z0);
+  bool started = false;  // the observer sees the start point z0 first
+  auto stepper = make_stepper(options_.relative_tolerance, tau0);
+  odeint::integrate_times(std::ref(stepper), ConfigurationEquation{alpha}, x, times.begin(), times.end(), z0,
+                          [&](const State& s, double) {
+                            if (started) result[next++] = {s[0], s[1]};
+                            started = true;
+                          });
+  return result;
+}
+
 Equilibrium ShootingSolver::summarize(double tau0, double alpha) const { return summarize(shoot(tau0, alpha)); }
 
 Equilibrium ShootingSolver::summarize(const Shot& shot) {

@@ -4,6 +4,7 @@
 // The integration starts at the regular-singular free end from FreeEndSeries, carries the variational
 // equations for d/d(tau0, alpha), and ends at the top with the residual R = tau(1) + tau'(1) = alpha y(top).
 // Equilibria are the zeros of R(tau0, alpha). All quantities are dimensionless (l = g = 1).
+#include <array>
 #include <vector>
 
 namespace helicoseir::shooting {
@@ -79,6 +80,9 @@ class ShootingSolver {
 
   // The equilibrium quantities and shape sampled at `samples` points equally spaced in s.
   Equilibrium describe(double tau0, double alpha, int samples) const;
+  // (tau, dtau/dz) at each of the strictly ascending free-end coordinates z in (0, 1], from one integration
+  // that stops exactly at them (the series inside its disc): for root finding on the shape between samples.
+  std::vector<std::array<double, 2>> slopes_at(double tau0, double alpha, const std::vector<double>& z) const;
   // The equilibrium quantities without the shape, from a single shot (the cheap form for branch points).
   Equilibrium summarize(double tau0, double alpha) const;
   // The same from a shot already taken.

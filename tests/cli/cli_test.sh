@@ -27,6 +27,9 @@ check "unwritable shape" 2 "cannot write" -- solve --alpha 10 --mode 1 --shape /
 
 # Results: JSON that parses, SI keys with SI input, CSV with a header.
 check "solve json" 0 '"y_free"' -- solve --alpha 40.8 --mode 3 --json
+# Mode 3 has two nodes, each with the part below it as a subchain.
+check "solve nodes" 0 '"subchains"' -- solve --alpha 40.8 --mode 3 --json
+expect "solve two nodes" test "$("$bin" solve --alpha 40.8 --mode 3 --json 2>/dev/null | grep -c '"node":')" = 2
 check "solve si" 0 '"omega_rad_s": 12' -- solve --omega 12 --mode 2 --json
 # The zeros of J0 as printed in Abramowitz & Stegun, Table 9.5 (the value is compared, not its spelling:
 # JSON may spell a double with more digits): j0,1 to the 15 significant digits the JSON is rounded to, the
