@@ -20,7 +20,8 @@ run diagram diagram --modes 1-5 --alpha-max 200 --at 2,5,10,14.7,20,40.8 --out .
 run stability-point stability --alpha 14.7 --mode 2 --json
 run stability-sweep stability --modes 1-3 --alpha-max 30 --points 8 --out . --quiet
 run simulate simulate --omega 12 --mode 2 --time 0.5 --out . --quiet
-run compare compare --data "$data" --out . --quiet
+mkdir -p "$out/compare" && cp "$data" "$out/compare/"  # a relative path: no machine path in the outputs
+run compare compare --data example-comparison.csv --out . --quiet
 run reproduce reproduce --out . --quiet
 # Wall-clock times are the only outputs that differ between two runs of one binary: they are masked.
 mask_times() { sed -E 's/(seconds": |real_time_factor": | in )[0-9.e+-]+/\1T/g' "$1"; }
