@@ -31,7 +31,7 @@ target_include_directories(helicoseir_lib PUBLIC
 target_link_libraries(helicoseir_lib PUBLIC Eigen3::Eigen GSL::gsl Boost::headers Spectra::Spectra)
 target_compile_definitions(helicoseir_lib PUBLIC HELICOSEIR_VERSION="${PROJECT_VERSION}")
 
-foreach(stage common linear shooting continuation ancf dynamics compare output)
+foreach(stage common linear shooting continuation ancf dynamics compare output report)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${stage}/CMakeLists.txt)
     add_subdirectory(src/${stage})
   endif()

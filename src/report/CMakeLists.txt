@@ -1,0 +1,2 @@
+target_sources(helicoseir_lib PRIVATE PaperCases.hpp)
+target_link_libraries(helicoseir_lib PUBLIC nlohmann_json::nlohmann_json)

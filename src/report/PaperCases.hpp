@@ -1,0 +1,34 @@
+#pragma once
+// The paper's chain and its two simulated cases (Yoo, Dmitrochenko and Pogorelov, section 4), in one place
+// for stability, simulate and reproduce. The paper states the rotation rate in rad/s.
+#include "ancf/CableModel.hpp"
+#include "common/Scales.hpp"
+
+namespace helicoseir::report {
+
+// l = 1 m, g = 9.81 m/s^2, E = 1e10 Pa, gamma = 10 1/s. The paper leaves density and cross-section open; we
+// take steel, rho = 7850 kg/m^3, and A = 1e-5 m^2: mu = 0.0785 kg/m, EA = 1e5 N, EA / (mu g l) = 1.30e5.
+struct PaperChain {
+  double length = 1.0;
+  double gravity = 9.81;
+  double density = 7850.0 * 1e-5;
+  double axial_stiffness = 1e10 * 1e-5;
+  double damping = 10.0;  // 1/s
+
+  PhysicalScales scales() const { return {.length = length, .gravity = gravity}; }
+  ancf::CableParameters cable(double omega) const {
+    return {.length = length, .density = density, .axial_stiffness = axial_stiffness, .bending_stiffness = 0.0,
+            .gravity = gravity, .omega = omega};
+  }
+};
+inline constexpr PaperChain kPaperChain;
+
+struct PaperCase {
+  int mode;
+  double omega;  // rad/s
+  double alpha;  // the stability and reproduce reports' rounded omega^2 l / g
+};
+// Form 2 at omega = 12 rad/s, form 3 at omega = 20 rad/s.
+inline constexpr PaperCase kPaperCases[] = {{2, 12.0, 14.7}, {3, 20.0, 40.8}};
+
+}  // namespace helicoseir::report

@@ -1,0 +1,2 @@
+helicoseir_add_test(test_report)
+target_sources(test_report PRIVATE StabilityReportTest.cpp)
