@@ -166,11 +166,12 @@ Vector discrete_equilibrium(const ancf::CableModel<2>& model, int mode) {
 ChainSimulation simulate_chain(const ChainSimulationOptions& o, const ProgressCallback& progress) {
   validate(o);
   const Clock::time_point setup_start = Clock::now();
-  const ancf::CableModel<2> model(o.cable, o.elements);
+  ChainSimulation result;
+  result.model = std::make_shared<const ancf::CableModel<2>>(o.cable, o.elements);
+  const ancf::CableModel<2>& model = *result.model;
   const RotatingChain system(model, o.damping);
   const double l = o.cable.length;
 
-  ChainSimulation result;
   result.start_mode = o.mode;
   const Vector plain_start = shooting_shape(model, o.mode);
   result.start_equilibrium = ancf::solve_static(model, plain_start).q;

@@ -6,6 +6,7 @@
 // direction with its linear growth rate.
 #include <cstddef>
 #include <functional>
+#include <memory>
 #include <vector>
 
 #include "ancf/CableModel.hpp"
@@ -90,6 +91,8 @@ struct ChainSimulation {
   double growth_rate_measured = 0.0;   // NaN when the amplitude never traverses the fit window
   Vector start_equilibrium;
   Vector unstable_mode;             // max |y| = 1, free end y >= 0
+  // The discretization the run integrated, so that reports draw its configurations without rebuilding it.
+  std::shared_ptr<const ancf::CableModel<2>> model;
 };
 
 // The paper's chain (section 4): l = 1 m, g = 9.81 m/s^2, E = 1e10 Pa, gamma = 10 1/s. The paper leaves
