@@ -8,39 +8,16 @@
 
 #include "ancf/CableElement.hpp"
 #include "common/Errors.hpp"
+#include "common/Limits.hpp"
+#include "shooting/ContinuumReference.hpp"
 
 namespace helicoseir::ancf {
 
 namespace {
-constexpr int kMaxElements = 100000;
-
-void require_positive(const char* name, double value) {
-  if (!(value > 0.0) || !std::isfinite(value)) {
-    std::ostringstream msg;
-    msg << name << " = " << value << " is out of range: it must be a finite number > 0";
-    throw InputError(msg.str());
-  }
-}
-}  // namespace
-
-void CableParameters::validate() const {
-  require_positive("length", length);
-  require_positive("density", density);
-  require_positive("axial stiffness EA", axial_stiffness);
-  require_positive("gravity", gravity);
-  if (!(bending_stiffness >= 0.0) || !std::isfinite(bending_stiffness)) {
-    throw InputError("bending stiffness EI = " + std::to_string(bending_stiffness) +
-                     " is out of range: it must be a finite number >= 0");
-  }
-  if (!(omega >= 0.0) || !std::isfinite(omega)) {
-    throw InputError("omega = " + std::to_string(omega) + " is out of range: it must be a finite number >= 0");
-  }
-}
-
-namespace {
 // Validates before any member is built from the input (elements_ is the first member that depends on it).
-int checked_elements(const CableParameters& p, int elements) {
-  p.validate();
+int checked_elements(const chain::ChainProperties& chain, int elements) {
+  chain.validate();
+  chain::require_uniform(chain, "the ANCF cable");
   if (elements < 1 || elements > kMaxElements) {
     throw InputError("elements = " + std::to_string(elements) + " is out of range: use 1 to " +
                      std::to_string(kMaxElements));
@@ -50,8 +27,8 @@ int checked_elements(const CableParameters& p, int elements) {
 }  // namespace
 
 template <int Dim>
-CableModel<Dim>::CableModel(const CableParameters& p, int elements, Discretization d)
-    : parameters_(p),
+CableModel<Dim>::CableModel(const chain::ChainProperties& p, int elements, Discretization d)
+    : chain_(p),
       discretization_(d),
       elements_(checked_elements(p, elements)),
       dof_((elements_ + 1) * kNodeCoordinates - Dim),
@@ -86,7 +63,7 @@ typename CableModel<Dim>::ElementVector CableModel<Dim>::gather(const Vector& q,
 
 template <int Dim>
 void CableModel<Dim>::build_mass() {
-  const Eigen::Matrix4d m = hermite_mass(parameters_.density, element_length_);
+  const Eigen::Matrix4d m = hermite_mass(chain_.density, element_length_);
   std::vector<Eigen::Triplet<double>> triplets;
   for (int j = 0; j < elements_; ++j) {
     for (int a = 0; a < 4; ++a) {
@@ -140,9 +117,9 @@ void CableModel<Dim>::build_stiffness_pattern() {
 
 template <int Dim>
 void CableModel<Dim>::fill_constant_stiffness() {
-  const Eigen::Matrix4d m = hermite_mass(parameters_.density, element_length_);
-  const Eigen::Matrix4d kb = parameters_.bending_stiffness * hermite_bending(element_length_);
-  const double omega2 = parameters_.omega * parameters_.omega;
+  const Eigen::Matrix4d m = hermite_mass(chain_.density, element_length_);
+  const Eigen::Matrix4d kb = chain_.bending_stiffness * hermite_bending(element_length_);
+  const double omega2 = chain_.omega * chain_.omega;
   double* values = stiffness_pattern_.valuePtr();
   std::fill(values, values + stiffness_pattern_.nonZeros(), 0.0);
   for (int j = 0; j < elements_; ++j) {
@@ -161,10 +138,15 @@ void CableModel<Dim>::fill_constant_stiffness() {
 template <int Dim>
 CableModel<Dim> CableModel<Dim>::with_omega(double omega) const {
   CableModel<Dim> turned = *this;
-  turned.parameters_.omega = omega;
-  turned.parameters_.validate();
+  turned.chain_.omega = omega;
+  turned.chain_.validate();
   turned.fill_constant_stiffness();
   return turned;
+}
+
+template <int Dim>
+CableModel<Dim> CableModel<Dim>::with_chain(const chain::ChainProperties& chain) const {
+  return CableModel<Dim>(chain, elements_, discretization_);
 }
 
 template <int Dim>
@@ -271,16 +253,16 @@ double arc_slope_magnitude(const std::vector<shooting::ShapeSample>& shape, int 
 template <int Dim>
 typename CableModel<Dim>::Vector CableModel<Dim>::from_equilibrium(const shooting::Equilibrium& e,
                                                                    bool prestretch, Slopes slopes) const {
-  const double alpha = parameters_.alpha();
+  const double alpha = chain_.alpha();
   if (std::abs(e.alpha - alpha) > 1e-9 * std::max(1.0, alpha)) {
     std::ostringstream msg;
     msg << "the equilibrium's alpha = " << e.alpha << " does not match the cable's omega^2 l / g = " << alpha;
     throw InputError(msg.str());
   }
   if (e.shape.size() < 2) throw InputError("the equilibrium carries no shape samples (need at least 2)");
-  const double l = parameters_.length;
-  const double strain_per_tension = prestretch ? parameters_.density * parameters_.gravity * l /
-                                                     parameters_.axial_stiffness : 0.0;
+  const double l = chain_.length;
+  const double strain_per_tension = prestretch ? chain_.density * chain_.gravity * l /
+                                                     chain_.axial_stiffness : 0.0;
   // The stretched curve r(s) = integral (1 + e(s)) t(s) ds with the Green strain e = T / EA: the
   // inextensible shape plus the displacement D(s) = integral (|r'| - 1) t ds, accumulated by the trapezoidal
   // rule on the samples. Positions and slopes must agree, or EA turns the mismatch into large forces.
@@ -321,13 +303,7 @@ typename CableModel<Dim>::Vector CableModel<Dim>::from_equilibrium(const shootin
 
 template <int Dim>
 typename CableModel<Dim>::Vector CableModel<Dim>::vertical_state() const {
-  shooting::Equilibrium vertical;
-  vertical.alpha = parameters_.alpha();
-  for (int i = 0; i <= 2; ++i) {
-    const double s = 0.5 * i;
-    vertical.shape.push_back({s, s, 0.0, 0.0, 1.0 - s});
-  }
-  return from_equilibrium(vertical, true);
+  return from_equilibrium(shooting::ContinuumReference(chain_).vertical_state(chain_.alpha()), true);
 }
 
 template <int Dim>
@@ -339,6 +315,35 @@ typename CableModel<Dim>::Vector CableModel<Dim>::radially_scaled(const Vector& 
     if (i % Dim != 0) scaled[i] *= factor;
   }
   return scaled;
+}
+
+template <int Dim>
+typename CableModel<Dim>::Vector CableModel<Dim>::rotation_generator(const Vector& q) const {
+  Vector g = Vector::Zero(dof_);
+  if constexpr (Dim == 3) {
+    // Blocks of three (x, y, z), the top slope first: the free coordinates start at a block boundary.
+    for (int i = 0; i < dof_; i += 3) {
+      g[i + 1] = -q[i + 2];
+      g[i + 2] = q[i + 1];
+    }
+  }
+  return g;
+}
+
+template <int Dim>
+Eigen::ArrayXd CableModel<Dim>::position_coordinates() const {
+  // Free coordinate i is component (i + Dim) mod 2 Dim of its node's {r, r'}: the top position is fixed.
+  Eigen::ArrayXd w(dof_);
+  for (int i = 0; i < dof_; ++i) w[i] = (i + Dim) % kNodeCoordinates < Dim ? 1.0 : 0.0;
+  return w;
+}
+
+template <int Dim>
+std::vector<typename CableModel<Dim>::Point> CableModel<Dim>::node_positions(const Vector& q) const {
+  // Node k's position is local coordinate 0 of element k (for the free end, of the element after the last).
+  std::vector<Point> nodes{Point::Zero()};
+  for (int node = 1; node <= elements_; ++node) nodes.push_back(q.template segment<Dim>(free_index(node, 0)));
+  return nodes;
 }
 
 template <int Dim>
@@ -369,7 +374,7 @@ std::vector<double> CableModel<Dim>::quadrature_tensions(const Vector& q) const 
   std::vector<double> tensions;
   for (int j = 0; j < elements_; ++j) {
     const Eigen::VectorXd eps = axial_.strains(gather(q, j));
-    for (double strain : eps) tensions.push_back(parameters_.axial_stiffness * strain);
+    for (double strain : eps) tensions.push_back(chain_.axial_stiffness * strain);
   }
   return tensions;
 }

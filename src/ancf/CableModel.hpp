@@ -17,22 +17,11 @@
 #include <vector>
 
 #include "ancf/CableElement.hpp"
+#include "ancf/DiscreteModel.hpp"
+#include "chain/ChainProperties.hpp"
 #include "shooting/ShootingSolver.hpp"
 
 namespace helicoseir::ancf {
-
-struct CableParameters {              // consistent units (SI, or dimensionless with l = mu = g = 1)
-  double length = 1.0;                // l
-  double density = 1.0;               // mu, mass per length
-  double axial_stiffness = 1e6;       // EA; the default EA/(mu g l) = 1e6 is nearly inextensible
-  double bending_stiffness = 0.0;     // EI (the paper's chain has none)
-  double gravity = 1.0;               // g, along +x (down)
-  double omega = 0.0;                 // rotation rate about the x axis
-
-  double alpha() const { return omega * omega * length / gravity; }
-  // Throws InputError naming the first parameter out of range.
-  void validate() const;
-};
 
 // The free coordinates are numbered node by node and an element couples only neighbouring nodes, so the
 // mass and every tangent stiffness are banded: LDL^T in the natural order fills nothing outside the band,
@@ -47,20 +36,24 @@ class CableModel {
   using SparseMatrix = Eigen::SparseMatrix<double>;
   using Point = Eigen::Matrix<double, Dim, 1>;
 
+  static constexpr int kDimension = Dim;
   static constexpr int kNodeCoordinates = 2 * Dim;           // r and r'
   static constexpr int kElementCoordinates = 4 * Dim;        // two nodes
 
-  // Throws InputError for bad parameters or an element count outside 1..100000.
-  CableModel(const CableParameters& p, int elements, Discretization d = {});
+  // Throws InputError for bad properties, a chain other than the uniform one (for now), or an element count
+  // outside 1..kMaxElements.
+  CableModel(const chain::ChainProperties& chain, int elements, Discretization d = {});
   // The same cable turning at another rate. Only the centrifugal part of the constant stiffness changes,
   // so this skips building the mass and the sparsity pattern, which is most of the constructor's work in a
   // sweep over alpha. Throws InputError for an omega out of range.
   CableModel with_omega(double omega) const;
+  // The same mesh for another chain (all matrices rebuilt).
+  CableModel with_chain(const chain::ChainProperties& chain) const;
 
   int elements() const { return elements_; }
   // Free coordinates: all nodal coordinates except the top position (the top slope is free).
   int dof() const { return dof_; }
-  const CableParameters& parameters() const { return parameters_; }
+  const chain::ChainProperties& chain() const { return chain_; }
   const Discretization& discretization() const { return discretization_; }
   double element_length() const { return element_length_; }
 
@@ -91,6 +84,16 @@ class CableModel {
   // a small-amplitude shape rescaled, its axial part (the stretch) untouched.
   Vector radially_scaled(const Vector& q, double factor) const;
 
+  // The infinitesimal rotation about the axis applied to q: d/dphi of q rotated by phi, i.e. (y, z) ->
+  // (-z, y) on every position and slope. Energy, residual and mass are invariant under the rotation, so
+  // at an equilibrium it spans a null vector of the tangent stiffness. Zero in the plane (Dim = 2), which
+  // has no rotation about the axis.
+  Vector rotation_generator(const Vector& q) const;
+
+  // 1 for the coordinates that are node positions, 0 for the slopes.
+  Eigen::ArrayXd position_coordinates() const;
+  // Positions of the nodes, top (the origin) first.
+  std::vector<Point> node_positions(const Vector& q) const;
   Point free_end_position(const Vector& q) const;
   // Positions along the chain, `points_per_element` per element plus the free end.
   std::vector<Point> centerline(const Vector& q, int points_per_element) const;
@@ -111,7 +114,7 @@ class CableModel {
   // EI K_b - omega^2 M P_radial into the pattern's values.
   void fill_constant_stiffness();
 
-  CableParameters parameters_;
+  chain::ChainProperties chain_;
   Discretization discretization_;
   int elements_;
   int dof_;
@@ -125,5 +128,7 @@ class CableModel {
 
 extern template class CableModel<2>;
 extern template class CableModel<3>;
+
+static_assert(DiscreteChainModel<CableModel<2>> && DiscreteChainModel<CableModel<3>>);
 
 }  // namespace helicoseir::ancf

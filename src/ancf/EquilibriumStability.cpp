@@ -7,7 +7,8 @@
 
 #include "common/Errors.hpp"
 #include "common/Format.hpp"
-#include "linear/BesselLinearization.hpp"
+#include "common/Limits.hpp"
+#include "shooting/ContinuumReference.hpp"
 
 namespace helicoseir::ancf {
 
@@ -31,12 +32,13 @@ double continuum_tension(const std::vector<shooting::ShapeSample>& shape, double
   return (1.0 - xi) * a.tension + xi * b.tension;
 }
 
-int nodal_sign_changes(const CableModel<2>& model, const Eigen::VectorXd& q) {
-  // y of node i (i >= 1) is free coordinate 4 i - 1; a node within round-off of the axis counts as no sign.
+template <DiscreteChainModel Model>
+int nodal_sign_changes(const Model& model, const Eigen::VectorXd& q) {
+  // A node within round-off of the axis counts as no sign (the top always is).
   int changes = 0;
   double previous = 0.0;
-  for (int node = 1; node <= model.elements(); ++node) {
-    const double y = q[4 * node - 1];
+  for (const auto& node : model.node_positions(q)) {
+    const double y = node[1];
     if (std::abs(y) < 1e-12) continue;
     if (previous != 0.0 && (y > 0.0) != (previous > 0.0)) ++changes;
     previous = y;
@@ -44,7 +46,8 @@ int nodal_sign_changes(const CableModel<2>& model, const Eigen::VectorXd& q) {
   return changes;
 }
 
-void check_tensions(const CableModel<2>& model, const Eigen::VectorXd& q,
+template <DiscreteChainModel Model>
+void check_tensions(const Model& model, const Eigen::VectorXd& q,
                     const std::vector<shooting::ShapeSample>& shape, const AnalysisOptions& options,
                     EquilibriumStability& out) {
   const std::vector<double> tensions = model.quadrature_tensions(q);
@@ -101,11 +104,12 @@ void check_on_branch(const EquilibriumStability& out, double expected_y_free) {
   throw ConvergenceError(msg.str());
 }
 
-EquilibriumStability analyze(const CableModel<2>& model, const Eigen::VectorXd& start,
+template <DiscreteChainModel Model>
+EquilibriumStability analyze(const Model& model, const Eigen::VectorXd& start,
                              const std::vector<shooting::ShapeSample>& shape, int mode, double y_free_shooting,
                              const AnalysisOptions& options, double expected_y_free) {
   EquilibriumStability out;
-  out.alpha = model.parameters().alpha();
+  out.alpha = model.chain().alpha();
   out.mode = mode;
   out.elements = model.elements();
   out.y_free_shooting = y_free_shooting;
@@ -123,7 +127,7 @@ EquilibriumStability analyze(const CableModel<2>& model, const Eigen::VectorXd& 
   if (mode > 0) check_on_branch(out, expected_y_free);
 
   const auto eigen_start = Clock::now();
-  const double omega2 = model.parameters().omega * model.parameters().omega;
+  const double omega2 = model.chain().omega * model.chain().omega;
   out.modal = modal_analysis(model.tangent_stiffness(out.q), model.mass(), -omega2 - 1.0, options.stability);
   out.eigen_seconds = seconds_since(eigen_start);
 
@@ -135,10 +139,11 @@ EquilibriumStability analyze(const CableModel<2>& model, const Eigen::VectorXd& 
 }  // namespace
 
 void AnalysisOptions::validate() const {
-  if (elements < 1 || elements > 100000) {
-    throw InputError("elements = " + std::to_string(elements) + " is out of range: use 1 to 100000");
+  if (elements < 1 || elements > kMaxElements) {
+    throw InputError("elements = " + std::to_string(elements) + " is out of range: use 1 to " +
+                     std::to_string(kMaxElements));
   }
-  CableParameters p;
+  chain::ChainProperties p;
   p.axial_stiffness = axial_stiffness;
   p.bending_stiffness = bending_stiffness;
   p.validate();
@@ -155,19 +160,22 @@ double omega_at(double alpha) {
 }
 }  // namespace
 
-CableModel<2> make_model(double alpha, const AnalysisOptions& options) {
+template <int Dim>
+CableModel<Dim> make_model(double alpha, const AnalysisOptions& options) {
   options.validate();
-  CableParameters p;
+  chain::ChainProperties p;
   p.axial_stiffness = options.axial_stiffness;
   p.bending_stiffness = options.bending_stiffness;
   p.omega = omega_at(alpha);
-  return CableModel<2>(p, options.elements, options.discretization);
+  return CableModel<Dim>(p, options.elements, options.discretization);
 }
 
-CableModel<2> model_at(const CableModel<2>& model, double alpha) { return model.with_omega(omega_at(alpha)); }
+template <DiscreteChainModel Model>
+Model model_at(const Model& model, double alpha) { return model.with_omega(omega_at(alpha)); }
 
+template <int Dim>
 EquilibriumStability analyze_equilibrium(const shooting::Equilibrium& e, const AnalysisOptions& options) {
-  return analyze_equilibrium(make_model(e.alpha, options), e, options);
+  return analyze_equilibrium(make_model<Dim>(e.alpha, options), e, options);
 }
 
 namespace {
@@ -184,9 +192,10 @@ struct DiscreteOnset {
   double amplitude_ratio = 1.0;
 };
 
-DiscreteOnset discrete_onset(const CableModel<2>& model, const shooting::Equilibrium& e,
+template <DiscreteChainModel Model>
+DiscreteOnset discrete_onset(const Model& model, const shooting::Equilibrium& e,
                              const AnalysisOptions& options) {
-  const double critical = linear::critical_alpha(e.mode);
+  const double critical = shooting::ContinuumReference(model.chain()).critical_alpha(e.mode);
   if (e.alpha / critical - 1.0 >= kOnsetDistance) return {};
   const double discrete = discrete_branch_point(model, e.mode, options);
   if (!(e.alpha > discrete)) {
@@ -206,9 +215,10 @@ DiscreteOnset discrete_onset(const CableModel<2>& model, const shooting::Equilib
 // fixed give the alpha of that amplitude, and the amplitude is corrected by the onset law
 // alpha = a + k y_free^2 until that alpha is the requested one. a is alpha_n^h at first; once two points
 // are known, a and k come from them (alpha_n^h itself is only as accurate as the statics' round-off floor).
-Eigen::VectorXd onset_start(const CableModel<2>& model, const shooting::Equilibrium& e,
+template <DiscreteChainModel Model>
+Eigen::VectorXd onset_start(const Model& model, const shooting::Equilibrium& e,
                             const AnalysisOptions& options, double discrete, double expected_y_free) {
-  const double alpha = model.parameters().alpha();
+  const double alpha = model.chain().alpha();
   Eigen::VectorXd q = model.radially_scaled(model.from_equilibrium(e), expected_y_free / e.y_free);
   double y = expected_y_free;
   double previous_y2 = 0.0, previous_alpha = discrete;
@@ -236,13 +246,14 @@ Eigen::VectorXd onset_start(const CableModel<2>& model, const shooting::Equilibr
 
 }  // namespace
 
-double discrete_branch_point(const CableModel<2>& model, int mode, const AnalysisOptions& options) {
+template <DiscreteChainModel Model>
+double discrete_branch_point(const Model& model, int mode, const AnalysisOptions& options) {
   AnalysisOptions enough = options;
   enough.stability.eigenvalues = std::max(options.stability.eigenvalues, mode + 1);
   // On the vertical state the lateral eigenvalues are alpha_k^h - alpha exactly: the centrifugal term is
   // -alpha M on the radial coordinates and nothing else depends on alpha there.
   const EquilibriumStability vertical = analyze_vertical(model, enough);
-  return model.parameters().alpha() + vertical.modal.eigenvalues.at(mode - 1);
+  return model.chain().alpha() + vertical.modal.eigenvalues.at(mode - 1);
 }
 
 namespace {
@@ -275,10 +286,11 @@ void warn_if_onset_shifted(EquilibriumStability& out, double discrete_branch_poi
                          format_number(out.y_free / out.y_free_shooting - 1.0, 3) + " (relative)");
 }
 
-CableModel<2> with_bending(const CableModel<2>& model, double ei) {
-  CableParameters p = model.parameters();
+template <DiscreteChainModel Model>
+Model with_bending(const Model& model, double ei) {
+  chain::ChainProperties p = model.chain();
   p.bending_stiffness = ei;
-  return CableModel<2>(p, model.elements(), model.discretization());
+  return model.with_chain(p);
 }
 
 // The continuum seed has no bending stiffness, and a stiff cable's equilibrium lies far from it. Starting
@@ -286,7 +298,8 @@ CableModel<2> with_bending(const CableModel<2>& model, double ei) {
 // stage is retried with the square root of its factor), each stage from the last one, until the target
 // EI. Throws DiscreteModeAbsent naming the largest EI reached: bending stiffness raises the branch points,
 // so past some EI the mode may not exist at this alpha at all.
-Eigen::VectorXd continue_in_bending(const CableModel<2>& model, const shooting::Equilibrium& e,
+template <DiscreteChainModel Model>
+Eigen::VectorXd continue_in_bending(const Model& model, const shooting::Equilibrium& e,
                                     const AnalysisOptions& options) {
   AnalysisOptions flexible = options;
   flexible.bending_stiffness = 0.0;
@@ -296,7 +309,7 @@ Eigen::VectorXd continue_in_bending(const CableModel<2>& model, const shooting::
   double ei = 1e-4 * target;
   while (reached < target) {
     try {
-      const CableModel<2> stiffer = with_bending(model, ei);
+      const Model stiffer = with_bending(model, ei);
       Eigen::VectorXd next = solve_static(stiffer, q, options.statics).q;
       if (nodal_sign_changes(stiffer, next) != e.mode - 1) throw ConvergenceError("left the branch");
       q = std::move(next);
@@ -321,7 +334,8 @@ Eigen::VectorXd continue_in_bending(const CableModel<2>& model, const shooting::
 
 }  // namespace
 
-EquilibriumStability analyze_equilibrium(const CableModel<2>& model, const shooting::Equilibrium& e,
+template <DiscreteChainModel Model>
+EquilibriumStability analyze_equilibrium(const Model& model, const shooting::Equilibrium& e,
                                          const AnalysisOptions& options) {
   const DiscreteOnset onset = discrete_onset(model, e, options);
   const double expected = onset.amplitude_ratio * e.y_free;
@@ -339,7 +353,7 @@ EquilibriumStability analyze_equilibrium(const CableModel<2>& model, const shoot
     const shooting::Equilibrium fine =
         shooting::ShootingSolver(options.shooting).describe(e.tau_free, e.alpha, 8 * model.elements() + 1);
     try {
-      return analyze(model, model.from_equilibrium(fine, true, CableModel<2>::Slopes::Arc), e.shape, e.mode,
+      return analyze(model, model.from_equilibrium(fine, true, Model::Slopes::Arc), e.shape, e.mode,
                      e.y_free, options, expected);
     } catch (const ConvergenceError& arc) {
       if (options.bending_stiffness > 0.0) {
@@ -351,25 +365,38 @@ EquilibriumStability analyze_equilibrium(const CableModel<2>& model, const shoot
   }
 }
 
-EquilibriumStability analyze_equilibrium(const CableModel<2>& model, const shooting::Equilibrium& e,
+template <DiscreteChainModel Model>
+EquilibriumStability analyze_equilibrium(const Model& model, const shooting::Equilibrium& e,
                                          const AnalysisOptions& options, const Eigen::VectorXd& start) {
   const double expected = discrete_onset(model, e, options).amplitude_ratio * e.y_free;
   return analyze(model, start, e.shape, e.mode, e.y_free, options, expected);
 }
 
+template <int Dim>
 EquilibriumStability analyze_vertical(double alpha, const AnalysisOptions& options) {
-  return analyze_vertical(make_model(alpha, options), options);
+  return analyze_vertical(make_model<Dim>(alpha, options), options);
 }
 
-EquilibriumStability analyze_vertical(const CableModel<2>& model, const AnalysisOptions& options) {
-  const std::vector<shooting::ShapeSample> shape = {{0.0, 0.0, 0.0, 0.0, 1.0}, {1.0, 1.0, 0.0, 0.0, 0.0}};
-  return analyze(model, model.vertical_state(), shape, 0, 0.0, options, 0.0);
+template <DiscreteChainModel Model>
+EquilibriumStability analyze_vertical(const Model& model, const AnalysisOptions& options) {
+  const shooting::Equilibrium vertical = shooting::ContinuumReference(model.chain()).vertical_state(model.chain().alpha());
+  return analyze(model, model.vertical_state(), vertical.shape, 0, 0.0, options, 0.0);
 }
 
-std::vector<double> vertical_eigenvalues(double alpha, int count) {
-  std::vector<double> lambda;
-  for (int k = 1; k <= count; ++k) lambda.push_back(linear::critical_alpha(k) - alpha);
-  return lambda;
-}
+// The entry points for the plane and for space.
+#define HELICOSEIR_ANALYSES(DIM)                                                                                   \
+  template CableModel<DIM> make_model<DIM>(double, const AnalysisOptions&);                                         \
+  template CableModel<DIM> model_at(const CableModel<DIM>&, double);                                                \
+  template EquilibriumStability analyze_equilibrium<DIM>(const shooting::Equilibrium&, const AnalysisOptions&);     \
+  template EquilibriumStability analyze_equilibrium(const CableModel<DIM>&, const shooting::Equilibrium&,           \
+                                                    const AnalysisOptions&);                                        \
+  template EquilibriumStability analyze_equilibrium(const CableModel<DIM>&, const shooting::Equilibrium&,           \
+                                                    const AnalysisOptions&, const Eigen::VectorXd&);                \
+  template double discrete_branch_point(const CableModel<DIM>&, int, const AnalysisOptions&);                       \
+  template EquilibriumStability analyze_vertical<DIM>(double, const AnalysisOptions&);                              \
+  template EquilibriumStability analyze_vertical(const CableModel<DIM>&, const AnalysisOptions&);
+HELICOSEIR_ANALYSES(2)
+HELICOSEIR_ANALYSES(3)
+#undef HELICOSEIR_ANALYSES
 
 }  // namespace helicoseir::ancf

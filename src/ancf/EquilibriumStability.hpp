@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "ancf/CableModel.hpp"
+#include "ancf/DiscreteModel.hpp"
 #include "ancf/ModalStability.hpp"
 #include "ancf/StaticSolver.hpp"
 #include "common/Errors.hpp"
@@ -66,33 +67,42 @@ struct EquilibriumStability {
   std::vector<std::string> warnings;
 };
 
+// The analyses take any DiscreteChainModel (they are instantiated for CableModel<2> and CableModel<3>); the
+// overloads without a model build the ANCF cable of the options in the plane (Dim = 2, the paper's
+// verdict) or in space (Dim = 3).
+
 // The cable model of the options at alpha.
-CableModel<2> make_model(double alpha, const AnalysisOptions& options);
+template <int Dim = 2>
+CableModel<Dim> make_model(double alpha, const AnalysisOptions& options);
 // A model from make_model moved to another alpha without rebuilding its matrices (for sweeps).
-CableModel<2> model_at(const CableModel<2>& model, double alpha);
+template <DiscreteChainModel Model>
+Model model_at(const Model& model, double alpha);
 
 // Stability of a non-trivial equilibrium found by shooting (its mode is e.mode). The statics start from the
 // shooting shape; where Newton fails from there (high modes at high alpha, which turn sharply within an
 // element) they start again from the arc start: the shape re-sampled on every node, slopes kept on each
 // element's arc (see CableModel::from_equilibrium). Its ConvergenceError reports both failures.
+template <int Dim = 2>
 EquilibriumStability analyze_equilibrium(const shooting::Equilibrium& e, const AnalysisOptions& options);
 // The same on a given model (make_model(e.alpha, options), or model_at of one).
-EquilibriumStability analyze_equilibrium(const CableModel<2>& model, const shooting::Equilibrium& e,
+template <DiscreteChainModel Model>
+EquilibriumStability analyze_equilibrium(const Model& model, const shooting::Equilibrium& e,
                                          const AnalysisOptions& options);
 // From a given start only (e.g. a sweep's predicted equilibrium): it must have the model's dof.
-EquilibriumStability analyze_equilibrium(const CableModel<2>& model, const shooting::Equilibrium& e,
+template <DiscreteChainModel Model>
+EquilibriumStability analyze_equilibrium(const Model& model, const shooting::Equilibrium& e,
                                          const AnalysisOptions& options, const Eigen::VectorXd& start);
 // The discrete branch point alpha_n^h of `model`'s mesh and stiffness, where its mode-n branch leaves the
 // vertical state (above the continuum alpha_n: consistent-mass Ritz values converge from above). Near it
 // the statics start from the shooting shape scaled to the discrete amplitude, and a point at or below it
 // is a ConvergenceError naming alpha_n^h.
-double discrete_branch_point(const CableModel<2>& model, int mode, const AnalysisOptions& options);
+template <DiscreteChainModel Model>
+double discrete_branch_point(const Model& model, int mode, const AnalysisOptions& options);
 // Stability of the vertical state at alpha.
+template <int Dim = 2>
 EquilibriumStability analyze_vertical(double alpha, const AnalysisOptions& options);
 // The same on a given model (make_model(alpha, options) or model_at of one).
-EquilibriumStability analyze_vertical(const CableModel<2>& model, const AnalysisOptions& options);
-
-// The continuum eigenvalues of the vertical state, lambda_k = j0k^2/4 - alpha (k = 1..count), in g/l.
-std::vector<double> vertical_eigenvalues(double alpha, int count);
+template <DiscreteChainModel Model>
+EquilibriumStability analyze_vertical(const Model& model, const AnalysisOptions& options);
 
 }  // namespace helicoseir::ancf

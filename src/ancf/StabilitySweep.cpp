@@ -7,13 +7,13 @@
 #include <vector>
 
 #include "common/Errors.hpp"
-#include "linear/BesselLinearization.hpp"
+#include "common/Limits.hpp"
+#include "shooting/ContinuumReference.hpp"
 
 namespace helicoseir::ancf {
 
 namespace {
 
-constexpr int kMaxMode = 50;
 // Steps of the continuation along the branch that reaches a single point where Newton fails from its own
 // start (the sweeps of modes 1-5 to alpha = 200 converge at every point with 25 per branch).
 constexpr int kContinuationPoints = 25;
@@ -79,7 +79,8 @@ class CorrectionPredictor {
 
 // The point from the predicted start, or from the bare seed when Newton fails from there, or last from the
 // arc start.
-EquilibriumStability analyze_predicted(const CableModel<2>& model, const shooting::Equilibrium& e,
+template <DiscreteChainModel Model>
+EquilibriumStability analyze_predicted(const Model& model, const shooting::Equilibrium& e,
                                        const AnalysisOptions& options, const Eigen::VectorXd& seed,
                                        const CorrectionPredictor& predictor) {
   if (!predictor.empty()) {
@@ -92,16 +93,17 @@ EquilibriumStability analyze_predicted(const CableModel<2>& model, const shootin
   return analyze_equilibrium(model, e, options);
 }
 
+template <int Dim>
 void sweep_branch(BranchStability& branch, const SweepOptions& options,
                   const std::function<void(const std::string&)>& progress) {
   const shooting::ShootingSolver solver(options.analysis.shooting);
-  const CableModel<2> reference = make_model(branch.alpha_start, options.analysis);
+  const CableModel<Dim> reference = make_model<Dim>(branch.alpha_start, options.analysis);
   shooting::Equilibrium previous;
   bool has_previous = false;
   CorrectionPredictor predictor;
   for (int i = 1; i <= options.points; ++i) {
     const double alpha = alpha_at(branch, options.alpha_max, i, options.points);
-    const CableModel<2> model = model_at(reference, alpha);
+    const CableModel<Dim> model = model_at(reference, alpha);
     if (progress) {
       std::ostringstream msg;
       msg << "stability: mode " << branch.mode << ", alpha " << alpha << " (" << i << "/" << options.points << ")";
@@ -135,7 +137,7 @@ void SweepOptions::validate() const {
       throw InputError("mode " + std::to_string(m) + " is out of range: use 0 to " + std::to_string(kMaxMode));
     }
   }
-  if (!(alpha_max > 0.0) || !std::isfinite(alpha_max) || alpha_max > 1e4) {
+  if (!(alpha_max > 0.0) || !std::isfinite(alpha_max) || alpha_max > kMaxAlpha) {
     std::ostringstream msg;
     msg << "alpha max = " << alpha_max << " is out of range: use 0 < alpha max <= 1e4";
     throw InputError(msg.str());
@@ -146,25 +148,28 @@ void SweepOptions::validate() const {
   analysis.validate();
 }
 
+template <int Dim>
 std::vector<BranchStability> sweep_stability(const SweepOptions& options,
                                              const std::function<void(const std::string&)>& progress) {
   options.validate();
+  const shooting::ContinuumReference continuum;
   std::vector<BranchStability> branches;
   for (int mode : options.modes) {
     BranchStability branch;
     branch.mode = mode;
-    branch.alpha_start = mode == 0 ? 0.0 : linear::critical_alpha(mode);
-    if (branch.alpha_start < options.alpha_max) sweep_branch(branch, options, progress);
+    branch.alpha_start = mode == 0 ? 0.0 : continuum.critical_alpha(mode);
+    if (mode == 0 || continuum.mode_exists(mode, options.alpha_max)) sweep_branch<Dim>(branch, options, progress);
     branches.push_back(std::move(branch));
   }
   return branches;
 }
 
+template <int Dim>
 EquilibriumStability analyze_mode(double alpha, int mode, const AnalysisOptions& options) {
-  if (mode == 0) return analyze_vertical(alpha, options);
+  if (mode == 0) return analyze_vertical<Dim>(alpha, options);
   const shooting::Equilibrium e = shooting::ShootingSolver(options.shooting).solve(alpha, mode);
   try {
-    return analyze_equilibrium(e, options);
+    return analyze_equilibrium<Dim>(e, options);
   } catch (const DiscreteModeAbsent&) {
     throw;
   } catch (const ConvergenceError& direct) {
@@ -173,7 +178,7 @@ EquilibriumStability analyze_mode(double alpha, int mode, const AnalysisOptions&
     along.alpha_max = alpha;
     along.points = kContinuationPoints;
     along.analysis = options;
-    const BranchStability branch = sweep_stability(along).front();
+    const BranchStability branch = sweep_stability<Dim>(along).front();
     // The last sweep point is at alpha exactly; its model's alpha is omega^2 with omega = sqrt(alpha).
     if (!branch.points.empty() && std::abs(branch.points.back().alpha - alpha) <= 1e-14 * alpha) {
       return branch.points.back();
@@ -184,5 +189,12 @@ EquilibriumStability analyze_mode(double alpha, int mode, const AnalysisOptions&
                            (branch.failures.empty() ? std::string("no point converged") : branch.failures.back().reason));
   }
 }
+
+template std::vector<BranchStability> sweep_stability<2>(const SweepOptions&,
+                                                        const std::function<void(const std::string&)>&);
+template std::vector<BranchStability> sweep_stability<3>(const SweepOptions&,
+                                                        const std::function<void(const std::string&)>&);
+template EquilibriumStability analyze_mode<2>(double, int, const AnalysisOptions&);
+template EquilibriumStability analyze_mode<3>(double, int, const AnalysisOptions&);
 
 }  // namespace helicoseir::ancf

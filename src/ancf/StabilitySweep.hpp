@@ -35,7 +35,8 @@ struct BranchStability {
 };
 
 // A point that does not converge is recorded in its branch's failures and the sweep goes on.
-// `progress` receives a short message per point (may be empty).
+// `progress` receives a short message per point (may be empty). Dim: the ANCF cable in the plane or in space.
+template <int Dim = 2>
 std::vector<BranchStability> sweep_stability(const SweepOptions& options,
                                              const std::function<void(const std::string&)>& progress = {});
 
@@ -43,6 +44,7 @@ std::vector<BranchStability> sweep_stability(const SweepOptions& options,
 // own start (high modes at high alpha turn sharply within an element), the point is reached by a sweep
 // along its branch from alpha_n, each point starting from its neighbours, as the sweeps do. Throws
 // ConvergenceError with both diagnoses when that fails too.
+template <int Dim = 2>
 EquilibriumStability analyze_mode(double alpha, int mode, const AnalysisOptions& options);
 
 }  // namespace helicoseir::ancf

@@ -14,8 +14,17 @@ namespace helicoseir::ancf {
 
 namespace {
 
-double force_scale(const CableParameters& p) {
+double force_scale(const chain::ChainProperties& p) {
   return p.density * p.length * (p.gravity + p.omega * p.omega * p.length);
+}
+
+// Forces of order EA * eps carry a round-off error of order EA * machine epsilon: no residual below that
+// floor (relative, as the tolerance) is meaningful, so it bounds the tolerance from below.
+template <DiscreteChainModel Model>
+double tolerance_with_floor(const Model& model, const StaticOptions& options) {
+  const double floor = options.round_off_factor * std::numeric_limits<double>::epsilon() *
+                       model.chain().axial_stiffness * model.elements() / force_scale(model.chain());
+  return std::max(options.tolerance, floor);
 }
 
 struct NewtonOutcome {
@@ -26,14 +35,10 @@ struct NewtonOutcome {
 };
 
 // Newton from q (updated in place) with backtracking on |r|_2.
-template <int Dim>
-NewtonOutcome newton(const CableModel<Dim>& model, Eigen::VectorXd& q, const StaticOptions& options) {
-  const double scale = force_scale(model.parameters());
-  // Forces of order EA * eps carry a round-off error of order EA * machine epsilon: no residual below
-  // that floor is meaningful, so it bounds the tolerance from below.
-  const double floor = options.round_off_factor * std::numeric_limits<double>::epsilon() *
-                       model.parameters().axial_stiffness * model.elements() / scale;
-  const double tolerance = std::max(options.tolerance, floor);
+template <DiscreteChainModel Model>
+NewtonOutcome newton(const Model& model, Eigen::VectorXd& q, const StaticOptions& options) {
+  const double scale = force_scale(model.chain());
+  const double tolerance = tolerance_with_floor(model, options);
   Eigen::SparseMatrix<double> k;
   BandedLdlt ldlt;
   Eigen::VectorXd r = model.static_residual(q);
@@ -80,11 +85,11 @@ NewtonOutcome newton(const CableModel<Dim>& model, Eigen::VectorXd& q, const Sta
   return out;
 }
 
-template <int Dim>
-CableModel<Dim> with_axial_stiffness(const CableModel<Dim>& model, double ea) {
-  CableParameters p = model.parameters();
+template <DiscreteChainModel Model>
+Model with_axial_stiffness(const Model& model, double ea) {
+  chain::ChainProperties p = model.chain();
   p.axial_stiffness = ea;
-  return CableModel<Dim>(p, model.elements(), model.discretization());
+  return model.with_chain(p);
 }
 
 // Continuation in EA with step control, from `start` into `solution` (its counters accumulate). A soft cable
@@ -94,11 +99,11 @@ CableModel<Dim> with_axial_stiffness(const CableModel<Dim>& model, double ea) {
 // its factor (down to 1.1), which grows back after each success, and a failed first stage starts 10x softer
 // (twice at most). Returns the last stage's outcome (converged at the target EA, or why it stopped) and
 // sets failed_ea to that stage's EA.
-template <int Dim>
-NewtonOutcome continue_in_ea(const CableModel<Dim>& model, const Eigen::VectorXd& start, const StaticOptions& options,
+template <DiscreteChainModel Model>
+NewtonOutcome continue_in_ea(const Model& model, const Eigen::VectorXd& start, const StaticOptions& options,
                              StaticSolution& solution, double& failed_ea) {
-  const double target = model.parameters().axial_stiffness;
-  double ea = std::min(target, force_scale(model.parameters()) / options.initial_strain);
+  const double target = model.chain().axial_stiffness;
+  double ea = std::min(target, force_scale(model.chain()) / options.initial_strain);
   double factor = 10.0;
   int softenings = 0;
   std::vector<std::pair<double, Eigen::VectorXd>> solved;
@@ -139,8 +144,8 @@ NewtonOutcome continue_in_ea(const CableModel<Dim>& model, const Eigen::VectorXd
 
 }  // namespace
 
-template <int Dim>
-StaticSolution solve_static(const CableModel<Dim>& model, const Eigen::VectorXd& start,
+template <DiscreteChainModel Model>
+StaticSolution solve_static(const Model& model, const Eigen::VectorXd& start,
                             const StaticOptions& options) {
   if (start.size() != model.dof()) {
     throw InputError("the start vector has " + std::to_string(start.size()) + " coordinates; the model has " +
@@ -160,7 +165,7 @@ StaticSolution solve_static(const CableModel<Dim>& model, const Eigen::VectorXd&
   if (o.converged) return solution;
   std::ostringstream msg;
   msg << "static equilibrium of the ANCF cable (" << model.elements() << " elements, EA = "
-      << model.parameters().axial_stiffness << ") did not converge: directly " << direct.failure
+      << model.chain().axial_stiffness << ") did not converge: directly " << direct.failure
       << " (relative residual " << direct.residual << " after " << direct.iterations
       << " Newton iterations); the EA continuation then failed at EA = " << failed_ea << " (after "
       << solution.ea_stages << " stages, " << o.failure << ", relative residual " << o.residual << " after "
@@ -170,47 +175,46 @@ StaticSolution solve_static(const CableModel<Dim>& model, const Eigen::VectorXd&
 
 namespace {
 
-double omega_at(const CableParameters& p, double alpha) { return std::sqrt(alpha * p.gravity / p.length); }
+double omega_at(const chain::ChainProperties& p, double alpha) { return std::sqrt(alpha * p.gravity / p.length); }
 
 // The bordered Newton step for (q, alpha) with the free-end radius fixed: K dq + f_alpha dalpha = -r,
-// dy_free = -(y_free(q) - target), by block elimination with one factorization of K.
-template <int Dim>
-double bordered_step(const CableModel<Dim>& model, const Eigen::VectorXd& q, double target, BandedLdlt& ldlt,
-                     bool first, Eigen::VectorXd& r, Eigen::VectorXd& dq) {
+// dy_free = -(y_free(q) - target), by block elimination with one factorization of K. The free end's position
+// is linear in q (nodal coordinates), so y_free of the two solves is their free-end component.
+template <DiscreteChainModel Model>
+double bordered_step(const Model& model, const Eigen::VectorXd& q, double target, BandedLdlt& ldlt,
+                     Eigen::SparseMatrix<double>& k, bool first, Eigen::VectorXd& r, Eigen::VectorXd& dq) {
   r = model.static_residual(q);
   // The residual is affine in alpha (the centrifugal load is alpha M P_radial q): one difference is exact.
-  const Eigen::VectorXd f_alpha = model.with_omega(omega_at(model.parameters(), model.parameters().alpha() + 1.0))
+  const Eigen::VectorXd f_alpha = model.with_omega(omega_at(model.chain(), model.chain().alpha() + 1.0))
                                       .static_residual(q) - r;
-  const Eigen::SparseMatrix<double> k = model.tangent_stiffness(q);
+  model.tangent_stiffness(q, k);
   if (first) ldlt.analyzePattern(k);
   ldlt.factorize(k);
   if (ldlt.info() != Eigen::Success) return std::numeric_limits<double>::quiet_NaN();
   const Eigen::VectorXd a = ldlt.solve(r), b = ldlt.solve(f_alpha);
-  const int radial = model.dof() - 2 * Dim + 1;  // the free end's radial (y) coordinate
-  const double dalpha = (q[radial] - target - a[radial]) / b[radial];
+  const auto y_free = [&](const Eigen::VectorXd& v) { return model.free_end_position(v)[1]; };
+  const double dalpha = (y_free(q) - target - y_free(a)) / y_free(b);
   dq = -a - b * dalpha;
   return dalpha;
 }
 
 }  // namespace
 
-template <int Dim>
-AmplitudeSolution solve_static_at_amplitude(const CableModel<Dim>& model, const Eigen::VectorXd& start,
+template <DiscreteChainModel Model>
+AmplitudeSolution solve_static_at_amplitude(const Model& model, const Eigen::VectorXd& start,
                                             double y_free, const StaticOptions& options) {
   AmplitudeSolution out;
   out.q = start;
-  out.alpha = model.parameters().alpha();
-  const double floor = options.round_off_factor * std::numeric_limits<double>::epsilon() *
-                       model.parameters().axial_stiffness * model.elements();
+  out.alpha = model.chain().alpha();
   BandedLdlt ldlt;
+  Eigen::SparseMatrix<double> k;
   Eigen::VectorXd r, dq;
   for (out.iterations = 0; out.iterations < options.max_iterations; ++out.iterations) {
-    const CableModel<Dim> at = model.with_omega(omega_at(model.parameters(), out.alpha));
-    const double dalpha = bordered_step(at, out.q, y_free, ldlt, out.iterations == 0, r, dq);
-    const double scale = force_scale(at.parameters());
-    out.residual = r.lpNorm<Eigen::Infinity>() / scale;
+    const Model at = model.with_omega(omega_at(model.chain(), out.alpha));
+    const double dalpha = bordered_step(at, out.q, y_free, ldlt, k, out.iterations == 0, r, dq);
+    out.residual = r.lpNorm<Eigen::Infinity>() / force_scale(at.chain());
     if (!std::isfinite(dalpha) || !(out.alpha + dalpha > 0.0)) break;
-    if (out.residual <= std::max(options.tolerance, floor / scale) &&
+    if (out.residual <= tolerance_with_floor(at, options) &&
         std::abs(dalpha) <= 1e-13 * out.alpha) {
       out.converged = true;
       return out;
@@ -221,12 +225,12 @@ AmplitudeSolution solve_static_at_amplitude(const CableModel<Dim>& model, const 
   return out;
 }
 
-template AmplitudeSolution solve_static_at_amplitude<2>(const CableModel<2>&, const Eigen::VectorXd&, double,
-                                                        const StaticOptions&);
-template AmplitudeSolution solve_static_at_amplitude<3>(const CableModel<3>&, const Eigen::VectorXd&, double,
-                                                        const StaticOptions&);
+template AmplitudeSolution solve_static_at_amplitude(const CableModel<2>&, const Eigen::VectorXd&, double,
+                                                     const StaticOptions&);
+template AmplitudeSolution solve_static_at_amplitude(const CableModel<3>&, const Eigen::VectorXd&, double,
+                                                     const StaticOptions&);
 
-template StaticSolution solve_static<2>(const CableModel<2>&, const Eigen::VectorXd&, const StaticOptions&);
-template StaticSolution solve_static<3>(const CableModel<3>&, const Eigen::VectorXd&, const StaticOptions&);
+template StaticSolution solve_static(const CableModel<2>&, const Eigen::VectorXd&, const StaticOptions&);
+template StaticSolution solve_static(const CableModel<3>&, const Eigen::VectorXd&, const StaticOptions&);
 
 }  // namespace helicoseir::ancf

@@ -27,8 +27,8 @@ struct StaticSolution {
 };
 
 // Throws ConvergenceError with the residual, iterations and the stage it failed at.
-template <int Dim>
-StaticSolution solve_static(const CableModel<Dim>& model, const Eigen::VectorXd& start,
+template <DiscreteChainModel Model>
+StaticSolution solve_static(const Model& model, const Eigen::VectorXd& start,
                             const StaticOptions& options = {});
 
 // A point of the discrete branch parametrized by its free-end radius instead of alpha: Newton on (q, alpha)
@@ -42,8 +42,8 @@ struct AmplitudeSolution {
   double residual = 0.0;   // relative, as StaticOptions::tolerance
   bool converged = false;
 };
-template <int Dim>
-AmplitudeSolution solve_static_at_amplitude(const CableModel<Dim>& model, const Eigen::VectorXd& start,
+template <DiscreteChainModel Model>
+AmplitudeSolution solve_static_at_amplitude(const Model& model, const Eigen::VectorXd& start,
                                             double y_free, const StaticOptions& options = {});
 
 }  // namespace helicoseir::ancf

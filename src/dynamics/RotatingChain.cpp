@@ -4,29 +4,23 @@
 #include <limits>
 #include <sstream>
 
+#include "ancf/CableModel.hpp"
 #include "common/Errors.hpp"
 
 namespace helicoseir::dynamics {
 
-RotatingChain::RotatingChain(const ancf::CableModel<2>& model, double damping) : model_(model), damping_(damping) {
+double checked_damping(double damping) {
   if (!(damping >= 0.0) || !std::isfinite(damping)) {
     std::ostringstream m;
     m << "damping gamma = " << damping << " is out of range: it must be finite and >= 0 (1/time)";
     throw InputError(m.str());
   }
+  return damping;
 }
 
-Eigen::ArrayXd RotatingChain::error_weights() const {
-  // Free coordinate i is component (i + 2) mod 4 of its node's {x, y, x', y'}: the top position is fixed.
-  Eigen::ArrayXd w(dof());
-  for (int i = 0; i < dof(); ++i) w[i] = (i + 2) % 4 < 2 ? 1.0 : 0.0;
-  return w;
-}
-
-double free_end_radius(const ancf::CableModel<2>& model, const Vector& q) { return model.free_end_position(q)[1]; }
-
-int shape_mode(const ancf::CableModel<2>& model, const Vector& q, double tiny) {
-  const double threshold = tiny * model.parameters().length;
+template <ancf::DiscreteChainModel Model>
+int shape_mode(const Model& model, const Vector& q, double tiny) {
+  const double threshold = tiny * model.chain().length;
   int changes = 0;
   int last_sign = 0;
   for (const auto& p : model.centerline(q, 8)) {
@@ -37,6 +31,9 @@ int shape_mode(const ancf::CableModel<2>& model, const Vector& q, double tiny) {
   }
   return 1 + changes;
 }
+
+template int shape_mode(const ancf::CableModel<2>&, const Vector&, double);
+template int shape_mode(const ancf::CableModel<3>&, const Vector&, double);
 
 double fit_growth_rate(const std::vector<double>& t, const std::vector<double>& amplitude, double lower,
                        double upper) {

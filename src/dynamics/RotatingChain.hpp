@@ -1,21 +1,25 @@
 #pragma once
-// The planar ANCF chain in the frame rotating with omega about the vertical x axis, as a MechanicalSystem:
+// A discrete chain in the frame rotating with omega about the vertical x axis, as a MechanicalSystem:
 //   M e'' + gamma M e' + Q_e(e) - Q_gr - Q_cf(e) = 0          (paper eq. 13 with Rayleigh damping)
 // The in-plane problem has no Coriolis term (it is normal to the plane), so the rotating-frame energy
 // 1/2 e'^T M e' + U_el + U_grav - 1/2 omega^2 integral mu y^2 is conserved when gamma = 0.
 #include <vector>
 
-#include "ancf/CableModel.hpp"
+#include "ancf/DiscreteModel.hpp"
 #include "dynamics/MechanicalSystem.hpp"
 
 namespace helicoseir::dynamics {
 
+// gamma itself; InputError unless it is finite and >= 0.
+double checked_damping(double damping);
+
+template <ancf::DiscreteChainModel Model>
 class RotatingChain : public MechanicalSystem {
  public:
   // Keeps a reference to `model`, which must outlive the system. Throws InputError for gamma < 0.
-  RotatingChain(const ancf::CableModel<2>& model, double damping);
+  RotatingChain(const Model& model, double damping) : model_(model), damping_(checked_damping(damping)) {}
 
-  const ancf::CableModel<2>& model() const { return model_; }
+  const Model& model() const { return model_; }
   const SparseMatrix& mass() const override { return model_.mass(); }
   double damping() const override { return damping_; }
   Vector force(const Vector& q) const override { return model_.static_residual(q); }
@@ -24,19 +28,23 @@ class RotatingChain : public MechanicalSystem {
   // Node positions only. The slopes r' carry the strain, and with it the axial vibrations of the almost
   // inextensible chain, orders of magnitude faster than the lateral motion and not meant to be resolved;
   // watching them would hold the step at the axial period during every fast swing.
-  Eigen::ArrayXd error_weights() const override;
+  Eigen::ArrayXd error_weights() const override { return model_.position_coordinates(); }
 
  private:
-  const ancf::CableModel<2>& model_;
+  const Model& model_;
   double damping_;
 };
 
-// Signed distance of the free end from the axis.
-double free_end_radius(const ancf::CableModel<2>& model, const Vector& q);
+// Signed distance of the free end from the axis (its y in the plane of the shape).
+template <ancf::DiscreteChainModel Model>
+double free_end_radius(const Model& model, const Vector& q) {
+  return model.free_end_position(q)[1];
+}
 
 // Mode number of a shape: 1 + sign changes of y along the centerline below the top; a y smaller than
 // `tiny` (relative to the length) counts as no sign.
-int shape_mode(const ancf::CableModel<2>& model, const Vector& q, double tiny = 1e-9);
+template <ancf::DiscreteChainModel Model>
+int shape_mode(const Model& model, const Vector& q, double tiny = 1e-9);
 
 // Exponential rate of a(t) by least squares on log|a| over the samples where |a| lies in [lower, upper],
 // up to the first time |a| exceeds upper (the end of the linear regime). NaN with fewer than 5 samples.

@@ -33,8 +33,8 @@ struct UnstableDirection {
   double scale = 1.0;   // shape = m_normalized / scale
 };
 
-UnstableDirection lowest_mode(const ancf::CableModel<2>& model, const Vector& q) {
-  const auto& p = model.parameters();
+UnstableDirection lowest_mode(const SimulatedModel& model, const Vector& q) {
+  const auto& p = model.chain();
   const double lower_bound = -(p.omega * p.omega + p.gravity / p.length);
   const ancf::ModalResult modal = ancf::modal_analysis(model.tangent_stiffness(q), model.mass(), lower_bound);
   UnstableDirection d;
@@ -49,7 +49,7 @@ UnstableDirection lowest_mode(const ancf::CableModel<2>& model, const Vector& q)
 }
 
 [[noreturn]] void stop_at_step_cap(const ChainSimulationOptions& o, const WorkEstimate& work, double t) {
-  const ancf::CableParameters& c = o.cable;
+  const chain::ChainProperties& c = o.cable;
   std::ostringstream m;
   m << "time integration stopped at its hard cap of " << work.step_cap << " steps, at t = " << format_number(t, 6)
     << " of " << format_number(o.duration, 6) << " (a mean step of "
@@ -134,7 +134,7 @@ std::size_t thinning_stride(std::size_t count, double wanted, std::size_t limit)
 
 std::size_t thinned_count(std::size_t count, std::size_t stride) { return count == 0 ? 0 : (count - 1) / stride + 1; }
 
-ancf::CableParameters paper_chain(double omega) {
+chain::ChainProperties paper_chain(double omega) {
   constexpr double kYoungModulus = 1e10, kSteelDensity = 7850.0, kArea = 1e-5;
   return {.length = 1.0, .density = kSteelDensity * kArea, .axial_stiffness = kYoungModulus * kArea,
           .bending_stiffness = 0.0, .gravity = 9.81, .omega = omega};
@@ -152,31 +152,31 @@ ChainSimulationOptions paper_case(int mode) {
   return o;
 }
 
-Vector shooting_shape(const ancf::CableModel<2>& model, int mode) {
-  const shooting::ShootingSolver solver;
+Vector shooting_shape(const SimulatedModel& model, int mode, const shooting::ShootingOptions& options) {
+  const shooting::ShootingSolver solver(options);
   // Shape samples much denser than the nodes, so that interpolating them adds nothing to the mesh error.
   const int samples = std::max(401, 16 * model.elements() + 1);
-  return model.from_equilibrium(solver.solve(model.parameters().alpha(), mode, samples));
+  return model.from_equilibrium(solver.solve(model.chain().alpha(), mode, samples));
 }
 
-Vector discrete_equilibrium(const ancf::CableModel<2>& model, int mode) {
-  return ancf::solve_static(model, shooting_shape(model, mode)).q;
+Vector discrete_equilibrium(const SimulatedModel& model, int mode, const shooting::ShootingOptions& options) {
+  return ancf::solve_static(model, shooting_shape(model, mode, options)).q;
 }
 
 ChainSimulation simulate_chain(const ChainSimulationOptions& o, const ProgressCallback& progress) {
   validate(o);
   const Clock::time_point setup_start = Clock::now();
   ChainSimulation result;
-  result.model = std::make_shared<const ancf::CableModel<2>>(o.cable, o.elements);
-  const ancf::CableModel<2>& model = *result.model;
-  const RotatingChain system(model, o.damping);
+  result.model = std::make_shared<const SimulatedModel>(o.cable, o.elements);
+  const SimulatedModel& model = *result.model;
+  const RotatingChain<SimulatedModel> system(model, o.damping);
   const double l = o.cable.length;
 
   result.start_mode = o.mode;
-  const Vector plain_start = shooting_shape(model, o.mode);
+  const Vector plain_start = shooting_shape(model, o.mode, o.shooting);
   result.start_equilibrium = ancf::solve_static(model, plain_start).q;
   result.y_free_start_equilibrium = free_end_radius(model, result.start_equilibrium);
-  const Vector first_form = o.mode == 1 ? result.start_equilibrium : discrete_equilibrium(model, 1);
+  const Vector first_form = o.mode == 1 ? result.start_equilibrium : discrete_equilibrium(model, 1, o.shooting);
   result.y_free_mode1 = std::abs(free_end_radius(model, first_form));
 
   const UnstableDirection direction = lowest_mode(model, result.start_equilibrium);
@@ -200,7 +200,7 @@ ChainSimulation simulate_chain(const ChainSimulationOptions& o, const ProgressCa
   const Vector projector = (direction.scale / l) * (mass * direction.m_normalized);
   UniformSampler sampler(0.0, o.sample_interval, [&](const State& s) {
     if (result.samples.size() % work.configuration_stride == 0) result.configurations.push_back({s.t, s.q});
-    const ancf::CableModel<2>::Point end = model.free_end_position(s.q);
+    const SimulatedModel::Point end = model.free_end_position(s.q);
     result.samples.push_back(
         {s.t, total_energy(system, s), end[0], end[1], projector.dot(s.q - result.start_equilibrium)});
   });

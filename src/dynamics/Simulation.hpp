@@ -14,6 +14,9 @@
 
 namespace helicoseir::dynamics {
 
+// The paper's experiment is planar: the one place that chooses the dimension of the simulation.
+using SimulatedModel = ancf::CableModel<2>;
+
 // Bounds that keep every run finite in time and memory whatever the options. A run needs at least
 // duration / control.max_step steps; the whip-like runaway of a high form takes far more (form 3 of the
 // paper 19x the minimum, form 5 at alpha = 200 on 128 elements 156x), so the hard cap allows a generous
@@ -29,7 +32,8 @@ struct WorkLimits {
 };
 
 struct ChainSimulationOptions {
-  ancf::CableParameters cable;  // consistent units; the time unit follows from them (s in SI)
+  chain::ChainProperties cable;  // consistent units; the time unit follows from them (s in SI)
+  shooting::ShootingOptions shooting;  // for the start shapes
   int elements = 32;
   int mode = 2;                 // equilibrium form the run starts from, >= 1
   double damping = 10.0;        // gamma of the Rayleigh force -gamma M e', 1/time
@@ -92,14 +96,14 @@ struct ChainSimulation {
   Vector start_equilibrium;
   Vector unstable_mode;             // max |y| = 1, free end y >= 0
   // The discretization the run integrated, so that reports draw its configurations without rebuilding it.
-  std::shared_ptr<const ancf::CableModel<2>> model;
+  std::shared_ptr<const SimulatedModel> model;
 };
 
 // The paper's chain (section 4): l = 1 m, g = 9.81 m/s^2, E = 1e10 Pa, gamma = 10 1/s. The paper leaves
 // density and cross-section open; we take steel, rho = 7850 kg/m^3, and A = 1e-5 m^2, so mu = 0.0785 kg/m,
 // EA = 1e5 N and EA / (mu g l) = E / (rho g l) = 1.30e5 (independent of A). Form 2 turns at omega = 12 rad/s
 // (alpha = 14.7), form 3 at omega = 20 rad/s (alpha = 40.8); other forms at the given omega.
-ancf::CableParameters paper_chain(double omega);
+chain::ChainProperties paper_chain(double omega);
 ChainSimulationOptions paper_case(int mode);
 
 // Called after every kProgressSteps accepted steps with the time reached and the steps so far.
@@ -123,9 +127,9 @@ std::size_t thinned_count(std::size_t count, std::size_t stride);
 ChainSimulation simulate_chain(const ChainSimulationOptions& options, const ProgressCallback& progress = {});
 
 // Form `mode` of the configuration equation (shooting) at the model's alpha, on the model's nodes.
-Vector shooting_shape(const ancf::CableModel<2>& model, int mode);
+Vector shooting_shape(const SimulatedModel& model, int mode, const shooting::ShootingOptions& options = {});
 // The discrete relative equilibrium of form `mode`: the shooting shape refined by the static Newton solve.
-Vector discrete_equilibrium(const ancf::CableModel<2>& model, int mode);
+Vector discrete_equilibrium(const SimulatedModel& model, int mode, const shooting::ShootingOptions& options = {});
 
 // Fit window of the measured growth rate, as fractions of l: from max(kGrowthFitLower, 5 |a(0)|) to
 // kGrowthFitUpper, where the motion is still linear.

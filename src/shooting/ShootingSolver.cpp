@@ -7,6 +7,7 @@
 
 #include "common/Errors.hpp"
 #include "linear/BesselLinearization.hpp"
+#include "shooting/ContinuumReference.hpp"
 #include "shooting/Odeint.hpp"
 #include "shooting/FreeEndSeries.hpp"
 #include "shooting/OnsetFormulation.hpp"
@@ -299,7 +300,7 @@ Equilibrium ShootingSolver::refine(double alpha, double tau0_guess, int samples)
 std::vector<Equilibrium> ShootingSolver::all_equilibria(double alpha, int samples) const {
   if (!(alpha > 0.0)) throw InputError("alpha must be > 0 (got " + std::to_string(alpha) + ")");
   std::vector<Equilibrium> result;
-  const int modes = linear::modes_below(alpha);
+  const int modes = ContinuumReference().modes_at(alpha);
   for (int n = 1; n <= modes; ++n) result.push_back(describe(mode_root(alpha, n), alpha, samples));
   return result;
 }
@@ -307,8 +308,9 @@ std::vector<Equilibrium> ShootingSolver::all_equilibria(double alpha, int sample
 Equilibrium ShootingSolver::solve(double alpha, int mode, int samples) const {
   if (!(alpha > 0.0)) throw InputError("alpha must be > 0 (got " + std::to_string(alpha) + ")");
   if (mode < 1) throw InputError("mode must be >= 1 (got " + std::to_string(mode) + ")");
-  const double critical = linear::critical_alpha(mode);
-  if (!(alpha > critical)) {
+  const ContinuumReference continuum;
+  if (!continuum.mode_exists(mode, alpha)) {
+    const double critical = continuum.critical_alpha(mode);
     std::ostringstream msg;
     msg.precision(15);
     msg << "mode " << mode << " does not exist at alpha = " << alpha << ": it needs alpha > alpha_" << mode

@@ -10,8 +10,8 @@
 namespace helicoseir::ancf {
 namespace {
 
-CableParameters rotating_parameters() {
-  CableParameters p;
+chain::ChainProperties rotating_parameters() {
+  chain::ChainProperties p;
   p.length = 1.3;
   p.density = 0.8;
   p.axial_stiffness = 50.0;     // soft, so that the elastic forces are not all of them
@@ -23,7 +23,7 @@ CableParameters rotating_parameters() {
 
 // A smooth, slightly stretched curve through the origin.
 Eigen::VectorXd curved_state(const CableModel<2>& model) {
-  const double l = model.parameters().length;
+  const double l = model.chain().length;
   Eigen::VectorXd q(model.dof());
   for (int node = 0; node <= model.elements(); ++node) {
     const double s = l * node / model.elements();
@@ -36,9 +36,9 @@ Eigen::VectorXd curved_state(const CableModel<2>& model) {
 }
 
 TEST(CableModel, CountsFreeCoordinates) {
-  const CableModel<2> planar(CableParameters{}, 10);
+  const CableModel<2> planar(chain::ChainProperties{}, 10);
   EXPECT_EQ(planar.dof(), 11 * 4 - 2);
-  const CableModel<3> spatial(CableParameters{}, 10);
+  const CableModel<3> spatial(chain::ChainProperties{}, 10);
   EXPECT_EQ(spatial.dof(), 11 * 6 - 3);
 }
 
@@ -90,12 +90,12 @@ TEST(CableModel, TangentInPlaceReusesThePattern) {
 // for bit, or a sweep point and the same single point would differ.
 TEST(CableModel, WithOmegaIsTheModelBuiltAtThatRate) {
   const CableModel<2> model(rotating_parameters(), 6);
-  CableParameters faster = rotating_parameters();
+  chain::ChainProperties faster = rotating_parameters();
   faster.omega = 5.5;
   const CableModel<2> built(faster, 6);
   const CableModel<2> moved = model.with_omega(faster.omega);
   const Eigen::VectorXd q = curved_state(model);
-  EXPECT_EQ(moved.parameters().omega, faster.omega);
+  EXPECT_EQ(moved.chain().omega, faster.omega);
   EXPECT_EQ(moved.static_residual(q), built.static_residual(q));
   EXPECT_EQ(Eigen::MatrixXd(moved.tangent_stiffness(q)), Eigen::MatrixXd(built.tangent_stiffness(q)));
   EXPECT_EQ(moved.potential_energy(q), built.potential_energy(q));
@@ -103,7 +103,7 @@ TEST(CableModel, WithOmegaIsTheModelBuiltAtThatRate) {
 }
 
 TEST(CableModel, GravityAndCentrifugalPotentialsMatchExactIntegrals) {
-  CableParameters p = rotating_parameters();
+  chain::ChainProperties p = rotating_parameters();
   p.bending_stiffness = 0.0;
   const int n = 7;
   const double h = p.length / n;
@@ -122,13 +122,13 @@ TEST(CableModel, GravityAndCentrifugalPotentialsMatchExactIntegrals) {
   const double gravity = -p.density * p.gravity * p.length * p.length / 2.0;
   const double centrifugal =
       -0.5 * p.omega * p.omega * p.density * y0 * y0 * ((p.length - h) + 13.0 * h / 35.0);
-  CableParameters soft = p;
+  chain::ChainProperties soft = p;
   soft.axial_stiffness = 1e-300;
   EXPECT_NEAR(CableModel<2>(soft, n).potential_energy(q), gravity + centrifugal, 1e-12);
 }
 
 TEST(CableModel, StartsOnTheShootingCurve) {
-  CableParameters p;
+  chain::ChainProperties p;
   p.omega = std::sqrt(5.0);
   const CableModel<2> model(p, 16);
   const shooting::Equilibrium e = shooting::ShootingSolver().solve(5.0, 1);
@@ -152,7 +152,7 @@ double max_abs_tension(const CableModel<2>& model, const Eigen::VectorXd& q) {
 TEST(CableModel, ArcSlopesCutTheSpuriousTensionsOfASharplyTurningStart) {
   // Mode 2 at alpha = 20 on 64 elements: its tension is at most 1.4 mu g l, but unit slopes on the exact
   // nodal data give quadrature tensions up to 21.9 (measured); the arc slopes cut that to 4.6.
-  CableParameters p;
+  chain::ChainProperties p;
   p.omega = std::sqrt(20.0);
   const CableModel<2> model(p, 64);
   const shooting::Equilibrium e = shooting::ShootingSolver().solve(20.0, 2, 8 * 64 + 1);
@@ -166,11 +166,11 @@ TEST(CableModel, ArcSlopesCutTheSpuriousTensionsOfASharplyTurningStart) {
 }
 
 TEST(CableModel, RejectsBadInput) {
-  CableParameters p;
+  chain::ChainProperties p;
   EXPECT_THROW(CableModel<2>(p, 0), InputError);
   p.axial_stiffness = -1.0;
   EXPECT_THROW(CableModel<2>(p, 4), InputError);
-  CableParameters spinning;
+  chain::ChainProperties spinning;
   spinning.omega = 1.0;
   const CableModel<2> model(spinning, 4);
   const shooting::Equilibrium e = shooting::ShootingSolver().solve(2.0, 1);

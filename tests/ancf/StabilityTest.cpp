@@ -11,6 +11,7 @@
 #include "ancf/StaticSolver.hpp"
 #include "common/Errors.hpp"
 #include "linear/BesselLinearization.hpp"
+#include "shooting/ContinuumReference.hpp"
 #include "shooting/ShootingSolver.hpp"
 
 namespace helicoseir::ancf {
@@ -49,7 +50,7 @@ TEST(ModalAnalysis, SolvesADiagonalPencilAndCountsNegativePivots) {
 // extensibility offset of order 1/EA (here 1e-6) stays below the errors compared.
 TEST(VerticalState, SpectrumConvergesToTheBesselValues) {
   const double alpha = 2.0;
-  const std::vector<double> exact = vertical_eigenvalues(alpha, 5);
+  const std::vector<double> exact = shooting::ContinuumReference().vertical_eigenvalues(alpha, 5);
   std::vector<double> errors;
   for (int elements : {8, 16, 32}) {
     AnalysisOptions o = options_with(elements);
@@ -67,7 +68,7 @@ TEST(VerticalState, SpectrumConvergesToTheBesselValues) {
 
 TEST(VerticalState, ExtensibilityShiftsTheSpectrumByOrderOneOverEA) {
   const double alpha = 2.0;
-  const double exact = vertical_eigenvalues(alpha, 1)[0];
+  const double exact = shooting::ContinuumReference().vertical_eigenvalues(alpha, 1)[0];
   const double soft = analyze_vertical(alpha, options_with(16, 1e4)).modal.eigenvalues[0] - exact;
   const double stiff = analyze_vertical(alpha, options_with(16, 1e5)).modal.eigenvalues[0] - exact;
   EXPECT_GT(std::abs(soft / stiff), 5.0);

@@ -37,7 +37,7 @@ TEST(RotatingChain, ShapeModeCountsTheFormsOfTheStatics) {
 TEST(RotatingChain, UndampedEnergyIsConserved) {
   // A softer chain (EA / (mu g l) = 1.3e3) so that the trapezoidal limit rho = 1, which keeps every axial
   // vibration, can resolve them in a short test; conservation does not depend on EA.
-  ancf::CableParameters p = paper_chain(12.0);
+  chain::ChainProperties p = paper_chain(12.0);
   p.axial_stiffness *= 1e-2;
   const ancf::CableModel<2> model(p, 10);
   const RotatingChain system(model, 0.0);
