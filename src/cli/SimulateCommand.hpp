@@ -1,11 +1,9 @@
 #pragma once
 // `helicoseir simulate`: the damped rotating-frame dynamics of the ANCF chain started at an equilibrium
-// form (paper section 4, Figs. 4 and 5). Exposed for `reproduce`, which runs the paper's two cases.
-#include <nlohmann/json.hpp>
+// form (paper section 4, Figs. 4 and 5); its files are built in report/SimulationReport.
 #include <string>
 
 #include "cli/PhysicalInput.hpp"
-#include "dynamics/Simulation.hpp"
 
 namespace helicoseir::cli {
 
@@ -24,15 +22,8 @@ struct SimulateOptions {
   bool quiet = false;
 };
 
-// The paper's case for form 2 (omega = 12 rad/s) or 3 (omega = 20 rad/s) into `out`, over `time` s.
-SimulateOptions paper_simulation(int mode, const std::string& out, double time);
-
 // Validates, writes summary.json, history.csv, trajectory.csv, frames.png/svg, history.png/svg and
 // animation.gif into options.out; returns the exit code.
 int run_simulate(const SimulateOptions& options);
-
-// The summary.json content of a finished run.
-nlohmann::ordered_json simulation_summary(const SimulateOptions& options, const dynamics::ChainSimulationOptions& run,
-                                          const dynamics::ChainSimulation& result);
 
 }  // namespace helicoseir::cli

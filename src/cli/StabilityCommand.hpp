@@ -2,10 +2,9 @@
 // `helicoseir stability`: the modal stability of one equilibrium (ANCF statics + lowest eigenvalues), or a
 // sweep over the branches of a mode range with stability.csv, the diagram with stable parts solid and
 // unstable parts dashed, the eigenvalues against alpha, the unstable eigenvectors of the paper's two cases
-// and report.md. The pieces are exposed for `reproduce`.
+// and report.md (built in report/StabilityReport).
 #include <optional>
 #include <string>
-#include <vector>
 
 #include "ancf/StabilitySweep.hpp"
 #include "cli/PhysicalInput.hpp"
@@ -19,7 +18,7 @@ struct StabilityOptions {
   double alpha_max = 50.0;
   std::optional<double> omega_max;   // sweep: alpha_max in rad/s, with the scales of `input`
   int points = 50;
-  std::optional<int> elements;       // default: default_elements(the largest alpha asked for)
+  std::optional<int> elements;       // default: report::default_elements(the largest alpha asked for)
   double ea = 1e6;                   // EA / (mu g l), or EA in N with --density
   double ei = 0.0;                   // EI / (mu g l^3), or EI in N m^2 with --density
   std::optional<double> density;     // mu in kg/m: makes --ea and --ei SI
@@ -33,15 +32,5 @@ struct StabilityOptions {
 
 // Validates, computes, prints or writes; returns the exit code.
 int run_stability(const StabilityOptions& options);
-
-// 64, or 256 above alpha = 100, where high modes turn too sharply for 64 elements (see README, statics).
-int default_elements(double alpha);
-
-// The analysis options (dimensionless) that the command line options describe.
-ancf::AnalysisOptions analysis_options(const StabilityOptions& options);
-
-// Writes stability.csv, diagram_stability.*, eigenvalues.*, unstable_modes.* and report.md into `dir`.
-void write_stability_outputs(const std::string& dir, const std::vector<ancf::BranchStability>& branches,
-                             const StabilityOptions& options);
 
 }  // namespace helicoseir::cli

@@ -1,7 +1,6 @@
 #pragma once
 // The paper's chain and its two simulated cases (Yoo, Dmitrochenko and Pogorelov, section 4), in one place
 // for stability, simulate and reproduce. The paper states the rotation rate in rad/s.
-#include "ancf/CableModel.hpp"
 #include "common/Scales.hpp"
 
 namespace helicoseir::report {
@@ -16,10 +15,6 @@ struct PaperChain {
   double damping = 10.0;  // 1/s
 
   PhysicalScales scales() const { return {.length = length, .gravity = gravity}; }
-  ancf::CableParameters cable(double omega) const {
-    return {.length = length, .density = density, .axial_stiffness = axial_stiffness, .bending_stiffness = 0.0,
-            .gravity = gravity, .omega = omega};
-  }
 };
 inline constexpr PaperChain kPaperChain;
 

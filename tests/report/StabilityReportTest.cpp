@@ -1,9 +1,114 @@
+#include "report/StabilityReport.hpp"
+
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "report/PaperCases.hpp"
 
 namespace helicoseir::report {
 namespace {
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+std::vector<std::string> fields_of(const std::string& line) {
+  std::vector<std::string> fields;
+  std::istringstream in(line);
+  for (std::string field; std::getline(in, field, ',');) fields.push_back(field);
+  if (!line.empty() && line.back() == ',') fields.emplace_back();  // getline drops an empty last field
+  return fields;
+}
+
+ancf::EquilibriumStability point(int mode, double alpha, std::vector<double> eigenvalues) {
+  ancf::EquilibriumStability p;
+  p.mode = mode;
+  p.alpha = alpha;
+  p.modal.unstable_count = static_cast<int>(std::count_if(eigenvalues.begin(), eigenvalues.end(),
+                                                          [](double v) { return v < 0.0; }));
+  p.modal.inertia_unstable = p.modal.unstable_count;
+  p.modal.eigenvalues = std::move(eigenvalues);
+  return p;
+}
+
+// Mode 2 from its branch point alpha_2 = 7.34: one stable point, two unstable ones, one flagged twice.
+std::vector<ancf::BranchStability> mode2_branch() {
+  ancf::BranchStability b;
+  b.mode = 2;
+  b.alpha_start = 7.34;
+  b.points = {point(2, 8.0, {0.5, 3.0}), point(2, 10.0, {-1.0, 2.0}), point(2, 12.0, {-2.0, 1.0})};
+  b.points[2].locking_suspected = true;
+  b.points[2].count_mismatch = true;
+  b.points[2].warnings = {"locking", "count mismatch"};
+  return {b};
+}
+
+StabilityReportSettings two_eigenvalues() {
+  StabilityReportSettings s;
+  s.analysis.stability.eigenvalues = 2;
+  return s;
+}
+
+TEST(StabilityCsv, OneRowPerPointWithTheHeadersColumns) {
+  const auto rows = lines_of(stability_csv(mode2_branch(), two_eigenvalues()));
+  ASSERT_EQ(rows.size(), 1u + 3u);
+  const std::size_t columns = fields_of(rows[0]).size();
+  EXPECT_EQ(columns, 7u + 2u + 3u);  // mode .. inertia_unstable_count, lambda_1..2, tensions and flags
+  for (std::size_t i = 1; i < rows.size(); ++i) EXPECT_EQ(fields_of(rows[i]).size(), columns) << rows[i];
+  EXPECT_EQ(fields_of(rows[0]).back(), "flags");
+}
+
+TEST(StabilityCsv, FlagsNameLockingAndCountMismatch) {
+  const auto rows = lines_of(stability_csv(mode2_branch(), two_eigenvalues()));
+  EXPECT_EQ(fields_of(rows[1]).back(), "");
+  EXPECT_EQ(fields_of(rows[3]).back(), "locking;count_mismatch");
+  EXPECT_EQ(fields_of(rows[2])[5], "1");  // unstable_count
+}
+
+TEST(StabilityCsv, MissingEigenvaluesLeaveEmptyColumns) {
+  StabilityReportSettings s;
+  s.analysis.stability.eigenvalues = 4;
+  const auto rows = lines_of(stability_csv(mode2_branch(), s));
+  const auto fields = fields_of(rows[1]);
+  ASSERT_EQ(fields.size(), fields_of(rows[0]).size());
+  EXPECT_EQ(fields[9], "");   // lambda_3
+  EXPECT_EQ(fields[10], "");  // lambda_4
+}
+
+TEST(StabilityReport, CountsTheFlaggedPointsAndTheUnstableRuns) {
+  const std::string md = stability_report(mode2_branch(), {}, two_eigenvalues());
+  EXPECT_NE(md.find("1 sweep point(s) carry warnings"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 8 | 8 | 0 |"), std::string::npos) << md;    // the stable run
+  EXPECT_NE(md.find("| 10 | 12 | 1 |"), std::string::npos) << md;  // the unstable run
+  EXPECT_EQ(md.find("did not converge"), std::string::npos);
+}
+
+TEST(StabilityReport, ListsTheFailedPoints) {
+  auto branches = mode2_branch();
+  branches[0].failures = {{7.5, "Newton stalled"}};
+  const std::string md = stability_report(branches, {}, two_eigenvalues());
+  EXPECT_NE(md.find("| 2 | 7.5 | Newton stalled |"), std::string::npos) << md;
+  const std::string summary = failure_summary(branches, "out");
+  EXPECT_NE(summary.find("1 of 4 sweep points did not converge (mode 2 at alpha 7.5)"), std::string::npos) << summary;
+  EXPECT_EQ(failure_summary(mode2_branch(), "out"), "");
+}
+
+TEST(PointJson, SiValuesFollowTheScales) {
+  StabilityReportSettings s = two_eigenvalues();
+  s.scales = {.length = 2.0, .gravity = 9.81};
+  const auto j = point_json(point(2, 10.0, {-1.0, 2.0}), s);
+  EXPECT_DOUBLE_EQ(j["si"]["omega_rad_s"].get<double>(), s.scales.omega_from_alpha(10.0));
+  EXPECT_EQ(j["si"]["divergence_rates_per_s"].size(), 1u);
+  EXPECT_EQ(j["si"]["frequencies_hz"].size(), 1u);
+  EXPECT_DOUBLE_EQ(j["si"]["eigenvalues_per_s2"][0].get<double>(), -9.81 / 2.0);
+}
 
 TEST(PaperCases, TheChainOfSectionFour) {
   EXPECT_DOUBLE_EQ(kPaperChain.density, 0.0785);

@@ -1,0 +1,170 @@
+#include "report/Reproduction.hpp"
+
+#include <sstream>
+
+#include "common/AtomicFile.hpp"
+#include "common/Errors.hpp"
+#include "common/Format.hpp"
+#include "compare/Comparison.hpp"
+#include "continuation/BifurcationDiagram.hpp"
+#include "linear/BesselLinearization.hpp"
+#include "output/Figure.hpp"
+#include "report/ComparisonReport.hpp"
+#include "report/DiagramReport.hpp"
+#include "report/Json.hpp"
+#include "report/PaperCases.hpp"
+#include "report/SimulationReport.hpp"
+#include "report/StabilityReport.hpp"
+
+namespace helicoseir::report {
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kDiagramAlphaMax = 60.0;  // past alpha_5 = 55.73, so that all five modes appear
+constexpr double kSimulatedTime = 10.0;  // s: long enough for the damped runaway to settle on form 1
+
+// A stage's folder under the reproduction's, created if needed.
+fs::path stage_folder(const fs::path& out, const std::string& name) {
+  const fs::path dir = out / name;
+  ensure_writable_directory(dir);
+  return dir;
+}
+
+std::string critical_section(const fs::path& out) {
+  const PhysicalScales scales = kPaperChain.scales();
+  std::ostringstream csv, md;
+  csv << "mode,j0,alpha,omega_rad_s\n";
+  md << "## Critical values\n\nBranch points of the vertical state, `alpha_n = j0n^2/4`, and the hanging chain's "
+        "angular frequencies `omega_n = (j0n/2) sqrt(g/l)` for l = 1 m, g = 9.81 m/s^2 ([critical.csv](critical.csv)).\n\n"
+        "| n | j0n | alpha_n | omega_n (rad/s) |\n|---|---|---|---|\n";
+  for (const auto& c : linear::critical_table(8, scales)) {
+    csv << c.mode << ',' << format_number(c.j0) << ',' << format_number(c.alpha) << ',' << format_number(c.omega) << '\n';
+    md << "| " << c.mode << " | " << format_number(c.j0, 12) << " | " << format_number(c.alpha, 12) << " | "
+       << format_number(c.omega, 12) << " |\n";
+  }
+  write_file_atomically(out / "critical.csv", csv.str());
+  return md.str() + "\n";
+}
+
+std::string case_name(const PaperCase& c) {
+  std::ostringstream name;
+  name << "shape_alpha" << c.alpha << "_mode" << c.mode;
+  return name.str();
+}
+
+std::string paper_shapes_section(const fs::path& out, const shooting::ShootingOptions& options) {
+  const shooting::ShootingSolver solver(options);
+  output::Figure figure{"paper_shapes", "", {}, 700, 800};
+  std::ostringstream plot, md;
+  md << "## The paper's two cases\n\nRelative equilibria from the configuration equation (paper eq. 10), the initial "
+        "shapes of the paper's Figs. 4 and 5 ([paper_shapes.png](paper_shapes.png), data beside it).\n\n"
+        "| alpha | mode | omega (rad/s) | tau_free | y_free / l | x_free / l | t_top | phi_top (deg) | top tension / (mu g l) |\n"
+        "|---|---|---|---|---|---|---|---|---|\n";
+  plot << "set title 'Relative equilibria of the paper''s cases (l = 1 m)'\n"
+          "set xlabel 'y: distance from the rotation axis / l'\nset ylabel 'x: depth below the suspension point / l'\n"
+          "set yrange [1.05:-0.05]\nset xrange [-0.6:0.6]\nset size ratio -1\nset key bottom right\n"
+          "set arrow from 0,-0.05 to 0,1.05 nohead dt 3 lc rgb '#888888'\nplot ";
+  bool first = true;
+  for (const PaperCase& c : kPaperCases) {
+    const shooting::Equilibrium e = solver.solve(c.alpha, c.mode);
+    std::ostringstream data;
+    write_shape_csv(data, e);
+    figure.data.push_back({case_name(c) + ".csv", data.str()});
+    plot << (first ? "" : ", ") << "'" << case_name(c) << ".csv' using 3:2 with lines lw 2.5 title 'mode " << c.mode
+         << ", alpha = " << c.alpha << "'";
+    first = false;
+    md << "| " << c.alpha << " | " << c.mode << " | " << format_number(kPaperChain.scales().omega_from_alpha(c.alpha), 6)
+       << " | " << format_number(e.tau_free, 12) << " | " << format_number(e.y_free, 12) << " | "
+       << format_number(e.x_free, 12) << " | " << format_number(e.t_top, 12) << " | "
+       << format_number(e.phi_top_deg, 12) << " | " << format_number(e.top_tension, 12) << " |\n";
+  }
+  plot << "\n";
+  figure.script = plot.str();
+  output::render(out, figure);
+  return md.str() + "\n![paper shapes](paper_shapes.png)\n\n";
+}
+
+std::string diagram_section(const fs::path& out, const shooting::ShootingOptions& options) {
+  continuation::DiagramSettings settings;
+  settings.first_mode = 1;
+  settings.last_mode = 5;
+  settings.alpha_max = kDiagramAlphaMax;
+  for (const PaperCase& c : kPaperCases) settings.labels.push_back(c.alpha);
+  settings.shooting = options;
+  continuation::validate(settings);
+  write_diagram(stage_folder(out, "diagram"), continuation::compute_diagram(settings),
+                {.shapes = true, .log_alpha = false});
+  return "## Bifurcation diagram\n\nModes 1-5 by pseudo-arclength continuation to alpha = 60 (mode 5 is born at "
+         "alpha_5 = 55.73, beyond the paper's range of 50), branch points on the vertical state, the paper's two cases "
+         "labelled ([branches.csv](diagram/branches.csv), "
+         "[special_points.csv](diagram/special_points.csv)).\n\n![diagram](diagram/diagram.png)\n\n"
+         "![shapes at the labelled points](diagram/shapes.png)\n\n";
+}
+
+std::string stability_section(const fs::path& out, const shooting::ShootingOptions& seed) {
+  ancf::SweepOptions sweep;
+  for (int m = 0; m <= 5; ++m) sweep.modes.push_back(m);
+  sweep.alpha_max = kDiagramAlphaMax;
+  sweep.analysis.elements = default_elements(kDiagramAlphaMax);
+  sweep.analysis.shooting = seed;
+  sweep.analysis.validate();
+  sweep.validate();
+  const fs::path dir = stage_folder(out, "stability");
+  const auto branches = ancf::sweep_stability(sweep);
+  write_stability_outputs(dir, branches, {.scales = kPaperChain.scales(), .analysis = sweep.analysis});
+  const std::string failed = failure_summary(branches, dir.string());
+  if (!failed.empty()) throw ConvergenceError(failed);
+  return "## Modal stability (ANCF, 64 elements)\n\nEvery branch to alpha = 60 (as the diagram) and the paper's cases: number of "
+         "unstable directions, eigenvalues, unstable eigenvectors ([report](stability/report.md), "
+         "[stability.csv](stability/stability.csv)). Stable parts solid, unstable dashed.\n\n"
+         "![stability diagram](stability/diagram_stability.png)\n\n![eigenvalues](stability/eigenvalues.png)\n\n"
+         "![unstable eigenvectors](stability/unstable_modes.png)\n\n";
+}
+
+std::string simulation_section(const fs::path& out) {
+  std::ostringstream md;
+  md << "## Dynamics: the paper's Figs. 4 and 5\n\nDamped (gamma = 10 1/s) rotating-frame dynamics of the ANCF "
+        "chain (E = 1e10 Pa) started at rest from the higher forms.\n\n";
+  for (const PaperCase& c : kPaperCases) {
+    const std::string folder = "simulation_mode" + std::to_string(c.mode);
+    const dynamics::ChainSimulationOptions run = paper_simulation(c, kSimulatedTime);
+    // The paper's runs are within every thinning limit: no notes to pass on.
+    write_simulation_outputs(stage_folder(out, folder), run, dynamics::simulate_chain(run), {});
+    md << "### Form " << c.mode << ", omega = " << c.omega << " rad/s\n\n[summary.json](" << folder
+       << "/summary.json)\n\n![frames](" << folder << "/frames.png)\n\n![history](" << folder << "/history.png)\n\n";
+  }
+  return md.str();
+}
+
+std::string comparison_section(const fs::path& out, const ReproductionSettings& settings) {
+  if (!settings.comparison_data) {
+    return "## Comparison with data\n\nSkipped: the shipped example data `" + settings.missing_data +
+           "` is not there (give `--data FILE`).\n\n";
+  }
+  const std::string& data = *settings.comparison_data;
+  write_comparison(stage_folder(out, "comparison"), compare::compare(read_checked_data(data), data), false);
+  return "## Comparison with data\n\nThe model against the points of `" + fs::path(data).filename().string() +
+         "` ([residuals.csv](comparison/residuals.csv)).\n\n![comparison](comparison/comparison.png)\n\n";
+}
+
+}  // namespace
+
+std::string reproduction_preamble() {
+  return "# helicoseir: the rotating chain of Yoo, Dmitrochenko and Pogorelov, reproduced\n\n"
+         "All values dimensionless (lengths / l, alpha = omega^2 l / g) unless units are given.\n\n";
+}
+
+std::vector<ReproductionStage> reproduction_stages(const ReproductionSettings& settings) {
+  return {
+      {"critical values", critical_section},
+      {"paper cases", [settings](const fs::path& out) { return paper_shapes_section(out, settings.shooting); }},
+      {"bifurcation diagram", [settings](const fs::path& out) { return diagram_section(out, settings.shooting); }},
+      {"stability of every branch",
+       [settings](const fs::path& out) { return stability_section(out, settings.stability_seed); }},
+      {"simulations of the paper's Figs. 4 and 5", simulation_section},
+      {"comparison with data", [settings](const fs::path& out) { return comparison_section(out, settings); }},
+  };
+}
+
+}  // namespace helicoseir::report

@@ -1,0 +1,34 @@
+#pragma once
+// The paper end to end into one folder: critical values, the paper's two shapes, the bifurcation diagram,
+// the stability of every branch, the simulations of Figs. 4 and 5 and the comparison with data, each stage
+// a library call that writes its files and returns its section of report.md.
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ancf/EquilibriumStability.hpp"
+#include "shooting/ShootingSolver.hpp"
+
+namespace helicoseir::report {
+
+struct ReproductionSettings {
+  shooting::ShootingOptions shooting;                                // the paper's shapes and the diagram
+  shooting::ShootingOptions stability_seed = ancf::seed_shooting_options();  // the ANCF statics' seeds
+  std::optional<std::string> comparison_data;  // checked beforehand (read_checked_data); none: skipped
+  std::string missing_data;                    // the file named when the comparison is skipped
+};
+
+struct ReproductionStage {
+  std::string name;  // what it does, for progress
+  // Writes the stage's files under the output folder and returns its section of report.md; throws
+  // ConvergenceError when the stage fails (the whole reproduction fails with it).
+  std::function<std::string(const std::filesystem::path& out)> run;
+};
+
+// The title and preamble of report.md; the stages' sections follow in order.
+std::string reproduction_preamble();
+std::vector<ReproductionStage> reproduction_stages(const ReproductionSettings& settings);
+
+}  // namespace helicoseir::report

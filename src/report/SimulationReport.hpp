@@ -1,0 +1,51 @@
+#pragma once
+// The files of a `simulate` run, built from its result: summary.json, history.csv, trajectory.csv,
+// frames.png/svg (the paper's Figs. 4 and 5), history.png/svg and animation.gif. The chain's positions come
+// from the model the run integrated (dynamics::ChainSimulation::model).
+#include <cstddef>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "dynamics/Simulation.hpp"
+#include "report/PaperCases.hpp"
+
+namespace helicoseir::report {
+
+struct SimulationReportSettings {
+  double frame_interval = 0.05;  // s between the overlaid positions of frames.png
+  bool gif = true;               // animation.gif
+};
+
+// The paper's case `c` (its chain at rest in form c.mode, damped by the paper's gamma) over `duration` s.
+dynamics::ChainSimulationOptions paper_simulation(const PaperCase& c, double duration);
+
+nlohmann::ordered_json simulation_summary(const dynamics::ChainSimulationOptions& run,
+                                          const dynamics::ChainSimulation& result);
+
+// t_s,x_free_m,y_free_m,energy_J,unstable_amplitude: one row per sample.
+std::string history_csv(const dynamics::ChainSimulation& result);
+
+// The kept configurations a file shows: every `every`-th, `frames` of them, `interval` s apart, and, when
+// that is coarser than `wanted_interval` because of `limit`, a note saying so (the limits keep files and
+// memory bounded on long runs).
+struct Thinned {
+  std::size_t every = 1;
+  std::size_t frames = 0;
+  double interval = 0.0;
+  std::string note;  // empty when the file shows what was asked for
+};
+Thinned thin(const dynamics::ChainSimulation& result, double sample_interval, const std::string& file,
+             double wanted_interval, std::size_t limit);
+
+struct SimulationFiles {
+  nlohmann::ordered_json summary;  // as written to summary.json
+  std::vector<std::string> notes;  // of the files thinned beyond what was asked for
+};
+// Writes summary.json, trajectory.csv, frames.*, history.* and (with settings.gif) animation.gif into `dir`.
+SimulationFiles write_simulation_outputs(const std::filesystem::path& dir, const dynamics::ChainSimulationOptions& run,
+                                         const dynamics::ChainSimulation& result,
+                                         const SimulationReportSettings& settings);
+
+}  // namespace helicoseir::report
