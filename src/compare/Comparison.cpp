@@ -7,6 +7,7 @@
 
 #include "common/Errors.hpp"
 #include "common/Format.hpp"
+#include "common/Limits.hpp"
 #include "linear/BesselLinearization.hpp"
 
 namespace helicoseir::compare {
@@ -72,7 +73,7 @@ continuation::DiagramSettings settings_for(const std::vector<DataPoint>& data, c
   s.labels.assign(labels.begin(), labels.end());
   // Far enough beyond the last branch point that the highest mode's branch is drawn.
   const double beyond_last = 1.25 * linear::critical_alpha(s.last_mode);
-  s.alpha_max = std::min(continuation::kMaxDiagramAlpha, std::max(beyond_last, labels.empty() ? 0.0 : *labels.rbegin()));
+  s.alpha_max = std::min(kMaxAlpha, std::max(beyond_last, labels.empty() ? 0.0 : *labels.rbegin()));
   return s;
 }
 

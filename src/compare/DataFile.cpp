@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "common/Errors.hpp"
+#include "common/Limits.hpp"
 #include "compare/DecimalText.hpp"
 
 namespace helicoseir::compare {
@@ -91,8 +92,8 @@ class LineParser {
 
   int mode(const std::string& field) const {
     int v = 0;
-    if (parse_decimal(field, v) != ParsedNumber::Ok || v < 1 || v > kMaxDataMode) {
-      fail("mode " + shown(field) + " must be an integer from 1 to " + std::to_string(kMaxDataMode));
+    if (parse_decimal(field, v) != ParsedNumber::Ok || v < 1 || v > kMaxMode) {
+      fail("mode " + shown(field) + " must be an integer from 1 to " + std::to_string(kMaxMode));
     }
     return v;
   }
@@ -116,7 +117,7 @@ class LineParser {
       if (!f[2].empty()) fail("alpha must be empty for alpha_critical (got " + shown(f[2]) + ")");
     } else {
       const double a = number(f[2], "alpha");
-      if (!(a > 0.0 && a <= kMaxDataAlpha)) {
+      if (!(a > 0.0 && a <= kMaxAlpha)) {
         fail("alpha " + shown(f[2]) + " is out of range: need 0 < alpha <= 1e4");
       }
       p.alpha = a;

@@ -2,8 +2,8 @@
 // Published or measured points to hold against the model, as CSV:
 //   source,mode,alpha,quantity,value[,uncertainty]
 // - source: who reported the value (free text, quoted with "..." if it contains commas or quotes);
-// - mode: the equilibrium mode n >= 1;
-// - alpha: omega^2 l / g, > 0; empty for quantity alpha_critical;
+// - mode: the equilibrium mode, 1 <= n <= kMaxMode (common/Limits.hpp);
+// - alpha: omega^2 l / g, 0 < alpha <= kMaxAlpha; empty for quantity alpha_critical;
 // - quantity: tau_free, y_free, x_free, t_top, phi_top_deg, top_tension (as in branches.csv) or
 //   alpha_critical (the branch point of mode n);
 // - value: finite number in the unit of that column; uncertainty: empty or > 0, same unit.
@@ -32,9 +32,6 @@ struct DataPoint {
   double value = 0.0;
   std::optional<double> uncertainty;
 };
-
-inline constexpr int kMaxDataMode = 60;
-inline constexpr double kMaxDataAlpha = 1e4;
 
 // `name` is used in messages ("FILE line N: ...").
 std::vector<DataPoint> parse_data(std::string_view text, const std::string& name);

@@ -5,6 +5,7 @@
 
 #include "common/Errors.hpp"
 #include "common/Format.hpp"
+#include "common/Limits.hpp"
 #include "continuation/HelicoseirProblems.hpp"
 #include "linear/BesselLinearization.hpp"
 
@@ -205,17 +206,16 @@ BifurcationDiagram DiagramBuilder::build() {
 
 void validate(const DiagramSettings& s) {
   // Every mode born below the largest alpha-max can be traced.
-  const int highest = linear::modes_below(kMaxDiagramAlpha);
-  if (s.first_mode < 1 || s.last_mode < s.first_mode || s.last_mode > highest) {
+  if (s.first_mode < 1 || s.last_mode < s.first_mode || s.last_mode > kMaxMode) {
     throw InputError("modes " + std::to_string(s.first_mode) + "-" + std::to_string(s.last_mode) +
-                     " are not a valid range: need 1 <= first <= last <= " + std::to_string(highest) +
-                     " (the modes born below alpha = " + format_number(kMaxDiagramAlpha) + ")");
+                     " are not a valid range: need 1 <= first <= last <= " + std::to_string(kMaxMode) +
+                     " (the modes born below alpha = " + format_number(kMaxAlpha) + ")");
   }
   const double needed = linear::critical_alpha(s.last_mode);
-  if (!(s.alpha_max > needed && s.alpha_max <= kMaxDiagramAlpha)) {
+  if (!(s.alpha_max > needed && s.alpha_max <= kMaxAlpha)) {
     throw InputError("alpha-max = " + format_number(s.alpha_max) + " is out of range: mode " +
                      std::to_string(s.last_mode) + " needs alpha-max in (alpha_" + std::to_string(s.last_mode) + " = " +
-                     format_number(needed) + ", " + format_number(kMaxDiagramAlpha) + "]");
+                     format_number(needed) + ", " + format_number(kMaxAlpha) + "]");
   }
   const double lowest = linear::critical_alpha(s.first_mode);
   for (const double a : s.labels) {
@@ -226,8 +226,9 @@ void validate(const DiagramSettings& s) {
                        std::to_string(s.first_mode) + ")");
     }
   }
-  if (s.shape_samples < 2 || s.shape_samples > 100000) {
-    throw InputError("shape samples " + std::to_string(s.shape_samples) + " out of range: need 2 to 100000");
+  if (s.shape_samples < 2 || s.shape_samples > kMaxSamples) {
+    throw InputError("shape samples " + std::to_string(s.shape_samples) + " out of range: need 2 to " +
+                     std::to_string(kMaxSamples));
   }
 }
 

@@ -23,8 +23,6 @@ struct DiagramSettings {
   shooting::ShootingOptions shooting;
 };
 
-inline constexpr double kMaxDiagramAlpha = 1e4;
-
 // Throws InputError naming the first offending setting and its valid range.
 void validate(const DiagramSettings& settings);
 

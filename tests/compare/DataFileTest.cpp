@@ -57,7 +57,7 @@ void expect_error(const std::string& row, const std::string& fragment) {
 
 TEST(DataFile, MalformedRowsNameTheLineAndTheField) {
   expect_error("A,0,2,y_free,0.5,", "mode '0'");
-  expect_error("A,61,2,y_free,0.5,", "mode '61'");
+  expect_error("A,64,2,y_free,0.5,", "mode '64' must be an integer from 1 to 63");
   expect_error("A,1.5,2,y_free,0.5,", "mode '1.5'");
   expect_error("A,1,-2,y_free,0.5,", "alpha '-2'");
   expect_error("A,1,2e5,y_free,0.5,", "alpha '2e5'");
@@ -75,6 +75,17 @@ TEST(DataFile, MalformedRowsNameTheLineAndTheField) {
   expect_error("\"A,1,2,y_free,0.5,", "not closed");
   expect_error("\"A\"x,1,2,y_free,0.5,", "quoted field must be followed");
   expect_error("A\"B,1,2,y_free,0.5,", "quote inside an unquoted field");
+}
+
+// A data file's modes are the diagram's: 1 to kMaxMode = 63, the modes born below alpha = 1e4 (rows of
+// modes 61 to 63 were refused while the data file had its own limit of 60).
+TEST(DataFile, ModesUpToTheLastOneBornBelowTheLargestAlpha) {
+  const auto points = parse_data("source,mode,alpha,quantity,value\nA,61,,alpha_critical,9100\n"
+                                 "A,62,,alpha_critical,9400\nA,63,1e4,y_free,0.01\n", "d.csv");
+  ASSERT_EQ(points.size(), 3u);
+  EXPECT_EQ(points[0].mode, 61);
+  EXPECT_EQ(points[1].mode, 62);
+  EXPECT_EQ(points[2].mode, 63);
 }
 
 // The command line's rule (compare/DecimalText.hpp) in data files: decimal only, leading zeros decimal,

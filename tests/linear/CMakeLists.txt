@@ -1,1 +1,1 @@
-helicoseir_add_test(test_linear BesselLinearizationTest.cpp)
+helicoseir_add_test(test_linear BesselLinearizationTest.cpp LimitsTest.cpp)
