@@ -1,10 +1,9 @@
 #pragma once
 // `helicoseir compare --data FILE.csv`: the model against published or measured points (format in
-// compare/DataFile.hpp): residuals.csv and the diagram with the data overlaid (comparison.png/.svg).
+// compare/DataFile.hpp): residuals.csv and the diagram with the data overlaid (report/ComparisonReport.hpp).
 #include <string>
-#include <vector>
 
-#include "compare/DataFile.hpp"
+#include "report/ComparisonReport.hpp"
 
 namespace helicoseir::cli {
 
@@ -15,9 +14,7 @@ struct CompareOptions {
   bool quiet = false;
 };
 
-// The data file read and checked against the model's domain (a mode must exist at its row's alpha):
-// InputError naming the file and the line. Cheap, so that callers can run it before any work.
-std::vector<compare::DataPoint> read_checked_data(const std::string& path);
+using report::read_checked_data;
 
 // Validates, computes and writes everything; returns the exit code.
 int run_compare(const CompareOptions& options);

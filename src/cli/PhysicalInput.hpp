@@ -5,13 +5,10 @@
 #include <optional>
 #include <string>
 
+#include "common/Limits.hpp"
 #include "common/Scales.hpp"
 
 namespace helicoseir::cli {
-
-// The largest alpha any command accepts: the domain the solvers are tested on (issue 7); above ~1e5 the
-// shooting bracket is exhausted.
-inline constexpr double kMaxAlpha = 1e4;
 
 struct PhysicalInput {
   std::optional<double> alpha;

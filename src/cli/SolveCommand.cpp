@@ -2,10 +2,10 @@
 
 #include "cli/Commands.hpp"
 #include "cli/PhysicalInput.hpp"
-#include "cli/Serialize.hpp"
 #include "cli/Validators.hpp"
 #include "common/AtomicFile.hpp"
-#include "common/Format.hpp"
+#include "common/Limits.hpp"
+#include "report/Json.hpp"
 #include "shooting/Nodes.hpp"
 #include "shooting/ShootingSolver.hpp"
 
@@ -21,50 +21,20 @@ struct SolveOptions {
   double accuracy = shooting::ShootingOptions{}.accuracy;
 };
 
-// The nodes of y from the top and, for each, the part below it as a helicoseir of its own.
-void add_nodes_json(nlohmann::ordered_json& j, const shooting::NodeStructure& nodes) {
-  j["nodes"] = nlohmann::ordered_json::array();
-  j["subchains"] = nlohmann::ordered_json::array();
-  for (const double s : nodes.nodes) j["nodes"].push_back(round_significant(s));
-  for (const shooting::Subchain& part : nodes.subchains) {
-    j["subchains"].push_back({{"node", round_significant(part.node)},
-                              {"length", round_significant(part.length)},
-                              {"alpha", round_significant(part.alpha)},
-                              {"mode", part.mode}});
-  }
-}
-
-// key = value lines; the subchains one per line, since a JSON array of objects is not readable there.
-void print_text(const nlohmann::ordered_json& j) {
-  for (const auto& [key, value] : j.items()) {
-    if (key != "subchains") {
-      std::cout << key << " = " << value << '\n';
-      continue;
-    }
-    for (const auto& part : value) {
-      std::cout << "subchain = node " << part["node"] << ", length " << part["length"] << ", alpha "
-                << part["alpha"] << ", mode " << part["mode"] << '\n';
-    }
-  }
-}
-
 int run_solve(const SolveOptions& o) {
   const double alpha = o.input.resolved_alpha();
   if (!o.shape_file.empty()) ensure_writable_file(o.shape_file);
   shooting::ShootingOptions shooting_options;
   shooting_options.accuracy = o.accuracy;
-  const shooting::Equilibrium e = shooting::ShootingSolver(shooting_options).solve(alpha, o.mode, o.samples);
+  const shooting::ShootingSolver solver(shooting_options);
+  const shooting::Equilibrium e = solver.solve(alpha, o.mode, o.samples);
   if (!o.shape_file.empty()) {
-    write_file_atomically(o.shape_file, [&](std::ostream& out) { write_shape_csv(out, e); });
+    write_file_atomically(o.shape_file, [&](std::ostream& out) { report::write_shape_csv(out, e); });
   }
-  nlohmann::ordered_json j = to_json(e);
-  if (o.input.si_given()) j["si"] = to_si_json(e, o.input.scales);
-  add_nodes_json(j, shooting::find_nodes(shooting::ShootingSolver(shooting_options), e));
-  if (o.json) {
-    std::cout << dump(j);
-  } else {
-    print_text(j);
-  }
+  nlohmann::ordered_json j = report::to_json(e);
+  if (o.input.si_given()) j["si"] = report::to_si_json(e, o.input.scales);
+  report::add_nodes_json(j, shooting::find_nodes(solver, e));
+  std::cout << (o.json ? report::dump(j) : report::key_value_text(j));
   return 0;
 }
 }  // namespace
@@ -78,7 +48,7 @@ void register_solve(CLI::App& app, Action& action) {
   cmd->add_flag("--json", options->json, "print one JSON object (dimensionless values, SI under \"si\")");
   cmd->add_option("--shape", options->shape_file, "write the shape as CSV: s,x,y (per l), phi (rad), tension (per mu g l)");
   cmd->add_option("--samples", options->samples, "shape points equally spaced in s, 2 to 100000")
-      ->transform(integer_in(2, 100000));
+      ->transform(integer_in(2, kMaxSamples));
   cmd->add_option("--accuracy", options->accuracy,
                   "relative accuracy y_free must reach, else exit 3; it matters only within about 1e-5 (relative) "
                   "above alpha_n, where y_free inherits the rounding of alpha (default 1e-10)")

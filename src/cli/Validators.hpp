@@ -10,12 +10,14 @@
 // CLI11 then reads back exactly. ->check() would hand the validator a copy and keep the original text.
 #include <CLI/CLI.hpp>
 #include <charconv>
+#include <limits>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <type_traits>
 #include <utility>
 
+#include "common/Errors.hpp"
 #include "compare/DecimalText.hpp"
 
 namespace helicoseir::cli {
@@ -114,5 +116,15 @@ inline CLI::Validator mode_range(int low, int high) {
 }
 
 inline const CLI::Validator kPositive = number_above(0.0, "> 0");
+
+// The modes of a --modes text that mode_range() accepted, "N" or "N-M" with 1 <= N <= M; InputError
+// otherwise.
+inline std::pair<int, int> parse_mode_range(const std::string& text) {
+  const auto range = detail::parse_integer_range(text);
+  if (!range || range->first < 1 || range->second > std::numeric_limits<int>::max()) {
+    throw InputError("--modes '" + text + "' is not a valid range: give N or N-M with 1 <= N <= M");
+  }
+  return {static_cast<int>(range->first), static_cast<int>(range->second)};
+}
 
 }  // namespace helicoseir::cli

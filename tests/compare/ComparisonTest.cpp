@@ -4,11 +4,8 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
-#include <unistd.h>
 
-#include "cli/CompareCommand.hpp"
 #include "common/Errors.hpp"
 #include "compare/Comparison.hpp"
 #include "shooting/ShootingSolver.hpp"
@@ -89,25 +86,6 @@ TEST(Comparison, ModeThatDoesNotExistAtTheAlphaIsAnInputErrorNamingTheFileAndThe
     EXPECT_NE(std::string(e.what()).find("t.csv line 3: mode 3 does not exist at alpha = 10"), std::string::npos)
         << e.what();
   }
-}
-
-TEST(CompareCommand, WritesResidualsAndTheOverlaidDiagram) {
-  namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / ("helicoseir-compare-test-" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  {
-    std::ofstream(dir / "data.csv") << "source,mode,alpha,quantity,value,uncertainty\ntest,1,5,y_free,0.95,0.02\n"
-                                       "exact,2,,alpha_critical,7.61781558591552,\n";
-  }
-  cli::CompareOptions o;
-  o.data = (dir / "data.csv").string();
-  o.out = (dir / "out").string();
-  o.quiet = true;
-  EXPECT_EQ(cli::run_compare(o), 0);
-  EXPECT_TRUE(fs::exists(dir / "out/residuals.csv"));
-  EXPECT_TRUE(fs::exists(dir / "out/comparison.gp"));
-  EXPECT_TRUE(fs::exists(dir / "out/comparison_points.csv"));
-  fs::remove_all(dir);
 }
 
 }  // namespace

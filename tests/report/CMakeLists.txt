@@ -1,2 +1,3 @@
 helicoseir_add_test(test_report)
 target_sources(test_report PRIVATE StabilityReportTest.cpp)
+target_sources(test_report PRIVATE DiagramReportTest.cpp ComparisonReportTest.cpp)

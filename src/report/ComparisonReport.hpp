@@ -1,0 +1,24 @@
+#pragma once
+// The comparison with data as files: residuals.csv and the diagram with the data drawn over it
+// (comparison.png/.svg, data in comparison_points.csv), and the one-line summary.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "compare/Comparison.hpp"
+#include "compare/DataFile.hpp"
+
+namespace helicoseir::report {
+
+// The data file read and checked against the model's domain (a mode must exist at its row's alpha, the
+// modes and alpha within the diagram's range): InputError naming the file and the line. Cheap, so that
+// callers can run it before any work.
+std::vector<compare::DataPoint> read_checked_data(const std::string& path);
+
+// residuals.csv and the comparison figure rendered into `dir`; true when the figure was drawn.
+bool write_comparison(const std::filesystem::path& dir, const compare::Comparison& c, bool log_alpha);
+
+// "compare: N data rows from DATA; max |relative residual| ... ; wrote OUT/{...}" and a newline.
+std::string comparison_summary(const compare::Comparison& c, const std::string& data, const std::string& out);
+
+}  // namespace helicoseir::report

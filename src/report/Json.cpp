@@ -1,0 +1,121 @@
+#include "report/Json.hpp"
+
+#include <sstream>
+
+#include "common/Format.hpp"
+#include "common/Limits.hpp"
+
+namespace helicoseir::report {
+
+namespace {
+
+using Coefficient = double shooting::PitchforkCoefficients::*;
+
+nlohmann::ordered_json rounded_or_null(const CriticalRow& row, Coefficient field) {
+  return row.pitchfork ? nlohmann::ordered_json(round_significant((*row.pitchfork).*field)) : nlohmann::ordered_json();
+}
+
+std::string number_or_empty(const CriticalRow& row, Coefficient field) {
+  return row.pitchfork ? format_number((*row.pitchfork).*field) : std::string();
+}
+
+}  // namespace
+
+nlohmann::ordered_json to_json(const shooting::Equilibrium& e) {
+  nlohmann::ordered_json j;
+  j["alpha"] = round_significant(e.alpha);
+  j["mode"] = e.mode;
+  j["tau_free"] = round_significant(e.tau_free);
+  j["y_free"] = round_significant(e.y_free);
+  j["x_free"] = round_significant(e.x_free);
+  j["t_top"] = round_significant(e.t_top);
+  j["phi_top_deg"] = round_significant(e.phi_top_deg);
+  j["top_tension"] = round_significant(e.top_tension);
+  j["residual"] = round_significant(e.residual);
+  j["newton_iterations"] = e.newton_iterations;
+  return j;
+}
+
+nlohmann::ordered_json to_si_json(const shooting::Equilibrium& e, const PhysicalScales& scales) {
+  nlohmann::ordered_json j;
+  j["length_m"] = round_significant(scales.length);
+  j["gravity_m_s2"] = round_significant(scales.gravity);
+  j["omega_rad_s"] = round_significant(scales.omega_from_alpha(e.alpha));
+  j["y_free_m"] = round_significant(e.y_free * scales.length);
+  j["x_free_m"] = round_significant(e.x_free * scales.length);
+  j["top_tension_per_mu_m2_s2"] = round_significant(e.top_tension * scales.gravity * scales.length);
+  return j;
+}
+
+void add_nodes_json(nlohmann::ordered_json& j, const shooting::NodeStructure& nodes) {
+  j["nodes"] = nlohmann::ordered_json::array();
+  j["subchains"] = nlohmann::ordered_json::array();
+  for (const double s : nodes.nodes) j["nodes"].push_back(round_significant(s));
+  for (const shooting::Subchain& part : nodes.subchains) {
+    j["subchains"].push_back({{"node", round_significant(part.node)},
+                              {"length", round_significant(part.length)},
+                              {"alpha", round_significant(part.alpha)},
+                              {"mode", part.mode}});
+  }
+}
+
+std::string key_value_text(const nlohmann::ordered_json& j) {
+  std::ostringstream out;
+  for (const auto& [key, value] : j.items()) {
+    if (key != "subchains") {
+      out << key << " = " << value << '\n';
+      continue;
+    }
+    for (const auto& part : value) {
+      out << "subchain = node " << part["node"] << ", length " << part["length"] << ", alpha " << part["alpha"]
+          << ", mode " << part["mode"] << '\n';
+    }
+  }
+  return out.str();
+}
+
+void write_shape_csv(std::ostream& out, const shooting::Equilibrium& e) {
+  out << "s,x,y,phi,tension\n";
+  for (const auto& p : e.shape) {
+    out << format_number(p.s) << ',' << format_number(p.x) << ',' << format_number(p.y) << ','
+        << format_number(p.phi) << ',' << format_number(p.tension) << '\n';
+  }
+}
+
+std::string dump(const nlohmann::ordered_json& j) { return j.dump(2) + "\n"; }
+
+std::vector<CriticalRow> critical_rows(const std::vector<linear::CriticalValue>& table) {
+  std::vector<CriticalRow> rows;
+  for (const auto& c : table) {
+    rows.push_back({c, c.alpha <= kMaxAlpha ? std::optional(shooting::pitchfork_coefficients(c.mode)) : std::nullopt});
+  }
+  return rows;
+}
+
+nlohmann::ordered_json to_json(const std::vector<CriticalRow>& rows) {
+  using P = shooting::PitchforkCoefficients;
+  nlohmann::ordered_json j = nlohmann::ordered_json::array();
+  for (const CriticalRow& row : rows) {
+    const linear::CriticalValue& c = row.value;
+    j.push_back({{"mode", c.mode}, {"j0", round_significant(c.j0)}, {"alpha", round_significant(c.alpha)},
+                 {"omega", round_significant(c.omega)}, {"a2", rounded_or_null(row, &P::a2)},
+                 {"onset_coefficient", rounded_or_null(row, &P::onset_coefficient)},
+                 {"onset_correction", rounded_or_null(row, &P::onset_correction)}});
+  }
+  return j;
+}
+
+std::string critical_csv(const std::vector<CriticalRow>& rows) {
+  using P = shooting::PitchforkCoefficients;
+  std::ostringstream out;
+  out << "mode,j0,alpha,omega_rad_s,a2,onset_coefficient,onset_correction\n";
+  for (const CriticalRow& row : rows) {
+    const linear::CriticalValue& c = row.value;
+    out << c.mode << ',' << format_number(c.j0) << ',' << format_number(c.alpha) << ',' << format_number(c.omega)
+        << ',' << number_or_empty(row, &P::a2) << ',' << number_or_empty(row, &P::onset_coefficient) << ','
+        << number_or_empty(row, &P::onset_correction) << '\n';
+  }
+  return out.str();
+}
+
+}  // namespace helicoseir::report
