@@ -1,1 +1,1 @@
-helicoseir_add_test(test_ancf CableElementTest.cpp CableModelTest.cpp StabilityTest.cpp)
+helicoseir_add_test(test_ancf CableElementTest.cpp CableModelTest.cpp DiscreteModelTest.cpp StabilityTest.cpp)

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "ancf/CableElement.hpp"
+#include "support/FiniteDifference.hpp"
 #include "common/Errors.hpp"
 
 namespace helicoseir::ancf {
@@ -66,16 +67,10 @@ TEST_P(AxialDerivatives, ForceIsEnergyGradientAndTangentIsForceJacobian) {
   e << 0.0, 0.0, 0.9, 0.2, 0.25, 0.1, 0.7, 0.6;  // a strained, curved element
   const auto force = element.force(e);
   const auto tangent = element.tangent(e);
-  const double step = 1e-6;
-  for (int i = 0; i < e.size(); ++i) {
-    auto plus = e, minus = e;
-    plus[i] += step;
-    minus[i] -= step;
-    const double gradient = (element.energy(plus) - element.energy(minus)) / (2.0 * step);
-    EXPECT_NEAR(gradient, force[i], 1e-7 * force.norm()) << "coordinate " << i;
-    const auto column = ((element.force(plus) - element.force(minus)) / (2.0 * step)).eval();
-    EXPECT_LT((column - tangent.col(i)).norm(), 1e-7 * tangent.norm()) << "coordinate " << i;
-  }
+  const auto energy = [&](const AxialElement<2>::Coordinates& x) { return element.energy(x); };
+  const auto forces = [&](const AxialElement<2>::Coordinates& x) { return Eigen::VectorXd(element.force(x)); };
+  EXPECT_LT((testing::numeric_gradient(energy, e) - force).norm(), 1e-7 * force.norm());
+  EXPECT_LT((testing::numeric_jacobian(forces, e) - Eigen::MatrixXd(tangent)).norm(), 1e-7 * tangent.norm());
   EXPECT_LT((tangent - tangent.transpose()).norm(), 1e-12 * tangent.norm());
 }
 

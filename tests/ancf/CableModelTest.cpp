@@ -1,78 +1,25 @@
-// The assembled model: residual = energy gradient, tangent = residual Jacobian (central differences), the
-// mass and loads against exact integrals, and the start from a shooting equilibrium.
+// The assembled model: the mass and loads against exact integrals, the tangent's pattern, and the start from
+// a shooting equilibrium (its derivatives and symmetries, in both dimensions, are in DiscreteModelTest).
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "ancf/CableModel.hpp"
 #include "common/Errors.hpp"
+#include "support/ChainStates.hpp"
 
 namespace helicoseir::ancf {
 namespace {
 
-chain::ChainProperties rotating_parameters() {
-  chain::ChainProperties p;
-  p.length = 1.3;
-  p.density = 0.8;
-  p.axial_stiffness = 50.0;     // soft, so that the elastic forces are not all of them
-  p.bending_stiffness = 0.02;
-  p.gravity = 9.81;
-  p.omega = 3.0;
-  return p;
-}
+using testing::curved_state;
 
-// A smooth, slightly stretched curve through the origin.
-Eigen::VectorXd curved_state(const CableModel<2>& model) {
-  const double l = model.chain().length;
-  Eigen::VectorXd q(model.dof());
-  for (int node = 0; node <= model.elements(); ++node) {
-    const double s = l * node / model.elements();
-    const double values[4] = {1.01 * s, 0.2 * std::sin(2.0 * s), 1.01, 0.4 * std::cos(2.0 * s)};
-    for (int c = 0; c < 4; ++c) {
-      if (node * 4 + c - 2 >= 0) q[node * 4 + c - 2] = values[c];
-    }
-  }
-  return q;
-}
+chain::ChainProperties rotating_parameters() { return testing::soft_rotating_chain(); }
 
 TEST(CableModel, CountsFreeCoordinates) {
   const CableModel<2> planar(chain::ChainProperties{}, 10);
   EXPECT_EQ(planar.dof(), 11 * 4 - 2);
   const CableModel<3> spatial(chain::ChainProperties{}, 10);
   EXPECT_EQ(spatial.dof(), 11 * 6 - 3);
-}
-
-TEST(CableModel, ResidualIsTheGradientOfThePotential) {
-  const CableModel<2> model(rotating_parameters(), 5);
-  const Eigen::VectorXd q = curved_state(model);
-  const Eigen::VectorXd r = model.static_residual(q);
-  const double step = 1e-6;
-  for (int i = 0; i < model.dof(); ++i) {
-    Eigen::VectorXd plus = q, minus = q;
-    plus[i] += step;
-    minus[i] -= step;
-    const double gradient = (model.potential_energy(plus) - model.potential_energy(minus)) / (2.0 * step);
-    EXPECT_NEAR(gradient, r[i], 1e-6 * r.norm()) << "coordinate " << i;
-  }
-}
-
-TEST(CableModel, TangentIsTheSymmetricJacobianOfTheResidual) {
-  for (int degree : {Discretization::kPointwiseStrain, 1}) {
-    Discretization d;
-    d.strain_degree = degree;
-    const CableModel<2> model(rotating_parameters(), 4, d);
-    const Eigen::VectorXd q = curved_state(model);
-    const Eigen::MatrixXd k = Eigen::MatrixXd(model.tangent_stiffness(q));
-    const double step = 1e-6;
-    for (int i = 0; i < model.dof(); ++i) {
-      Eigen::VectorXd plus = q, minus = q;
-      plus[i] += step;
-      minus[i] -= step;
-      const Eigen::VectorXd column = (model.static_residual(plus) - model.static_residual(minus)) / (2.0 * step);
-      EXPECT_LT((column - k.col(i)).norm(), 1e-6 * k.norm()) << "degree " << degree << ", coordinate " << i;
-    }
-    EXPECT_LT((k - k.transpose()).norm(), 1e-12 * k.norm());
-  }
 }
 
 TEST(CableModel, TangentInPlaceReusesThePattern) {
