@@ -21,9 +21,10 @@ inline constexpr PaperChain kPaperChain;
 struct PaperCase {
   int mode;
   double omega;  // rad/s
-  double alpha;  // the stability and reproduce reports' rounded omega^2 l / g
+
+  double alpha() const { return kPaperChain.scales().alpha_from_omega(omega); }  // omega^2 l / g
 };
-// Form 2 at omega = 12 rad/s, form 3 at omega = 20 rad/s.
-inline constexpr PaperCase kPaperCases[] = {{2, 12.0, 14.7}, {3, 20.0, 40.8}};
+// Form 2 at omega = 12 rad/s (alpha = 14.6789), form 3 at omega = 20 rad/s (alpha = 40.7747).
+inline constexpr PaperCase kPaperCases[] = {{2, 12.0}, {3, 20.0}};
 
 }  // namespace helicoseir::report

@@ -49,7 +49,7 @@ std::string critical_section(const fs::path& out) {
 
 std::string case_name(const PaperCase& c) {
   std::ostringstream name;
-  name << "shape_alpha" << c.alpha << "_mode" << c.mode;
+  name << "shape_alpha" << c.alpha() << "_mode" << c.mode;
   return name.str();
 }
 
@@ -67,14 +67,14 @@ std::string paper_shapes_section(const fs::path& out, const shooting::ShootingOp
           "set arrow from 0,-0.05 to 0,1.05 nohead dt 3 lc rgb '#888888'\nplot ";
   bool first = true;
   for (const PaperCase& c : kPaperCases) {
-    const shooting::Equilibrium e = solver.solve(c.alpha, c.mode);
+    const shooting::Equilibrium e = solver.solve(c.alpha(), c.mode);
     std::ostringstream data;
     write_shape_csv(data, e);
     figure.data.push_back({case_name(c) + ".csv", data.str()});
     plot << (first ? "" : ", ") << "'" << case_name(c) << ".csv' using 3:2 with lines lw 2.5 title 'mode " << c.mode
-         << ", alpha = " << c.alpha << "'";
+         << ", alpha = " << c.alpha() << "'";
     first = false;
-    md << "| " << c.alpha << " | " << c.mode << " | " << format_number(kPaperChain.scales().omega_from_alpha(c.alpha), 6)
+    md << "| " << c.alpha() << " | " << c.mode << " | " << format_number(c.omega, 6)
        << " | " << format_number(e.tau_free, 12) << " | " << format_number(e.y_free, 12) << " | "
        << format_number(e.x_free, 12) << " | " << format_number(e.t_top, 12) << " | "
        << format_number(e.phi_top_deg, 12) << " | " << format_number(e.top_tension, 12) << " |\n";
@@ -90,7 +90,7 @@ std::string diagram_section(const fs::path& out, const shooting::ShootingOptions
   settings.first_mode = 1;
   settings.last_mode = 5;
   settings.alpha_max = kDiagramAlphaMax;
-  for (const PaperCase& c : kPaperCases) settings.labels.push_back(c.alpha);
+  for (const PaperCase& c : kPaperCases) settings.labels.push_back(c.alpha());
   settings.shooting = options;
   continuation::validate(settings);
   write_diagram(stage_folder(out, "diagram"), continuation::compute_diagram(settings),

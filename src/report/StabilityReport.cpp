@@ -149,7 +149,7 @@ output::DataFile unstable_shape_data(const ancf::EquilibriumStability& r, const 
 
 std::string case_file(const PaperCase& c) {
   std::ostringstream s;
-  s << "unstable_modes_alpha" << c.alpha << "_mode" << c.mode << ".csv";
+  s << "unstable_modes_alpha" << c.alpha() << "_mode" << c.mode << ".csv";
   return s.str();
 }
 
@@ -167,7 +167,7 @@ output::Figure unstable_modes_figure(const std::vector<PaperCaseStability>& case
   for (const auto& [paper, result] : cases) {
     const std::string file = case_file(paper);
     f.data.push_back(unstable_shape_data(result, analysis, file));
-    s << "set title 'alpha = " << paper.alpha << ", mode " << paper.mode << "'\n"
+    s << "set title 'alpha = " << paper.alpha() << ", mode " << paper.mode << "'\n"
       << "plot '" << file << "' using 2:1 with lines lw 2.5 lc 'black' title 'equilibrium'";
     for (int k = 1; k <= result.modal.unstable_count; ++k) {
       s << ", '' using " << 2 * k + 2 << ":" << 2 * k + 1 << " with lines lw 1.8 dt 2 title 'unstable " << k
@@ -257,7 +257,7 @@ std::string stability_csv(const std::vector<ancf::BranchStability>& branches, co
 
 std::vector<PaperCaseStability> analyze_paper_cases(const ancf::AnalysisOptions& analysis) {
   std::vector<PaperCaseStability> cases;
-  for (const PaperCase& c : kPaperCases) cases.push_back({c, ancf::analyze_mode(c.alpha, c.mode, analysis)});
+  for (const PaperCase& c : kPaperCases) cases.push_back({c, ancf::analyze_mode(c.alpha(), c.mode, analysis)});
   return cases;
 }
 
@@ -313,8 +313,8 @@ std::string stability_report(const std::vector<ancf::BranchStability>& branches,
   }
   s << "## The paper's cases\n\n![unstable modes](unstable_modes.png)\n\n";
   for (const auto& [paper, result] : cases) {
-    s << "### alpha = " << paper.alpha << ", mode " << paper.mode << " (omega = "
-      << format_number(settings.scales.omega_from_alpha(paper.alpha), 6) << " rad/s): "
+    s << "### alpha = " << paper.alpha() << ", mode " << paper.mode << " (omega = "
+      << format_number(settings.scales.omega_from_alpha(paper.alpha()), 6) << " rad/s): "
       << result.modal.unstable_count << " unstable direction(s)\n\n"
       << eigen_table(result, settings) << "\nShapes: [" << case_file(paper) << "](" << case_file(paper) << ").\n\n";
   }

@@ -119,5 +119,11 @@ TEST(PaperCases, TheChainOfSectionFour) {
   EXPECT_EQ(kPaperCases[1].mode, 3);
 }
 
+TEST(PaperCases, AlphaFollowsFromOmega) {
+  EXPECT_DOUBLE_EQ(kPaperCases[0].alpha(), 12.0 * 12.0 / 9.81);  // 14.6789
+  EXPECT_DOUBLE_EQ(kPaperCases[1].alpha(), 20.0 * 20.0 / 9.81);  // 40.7747
+  for (const PaperCase& c : kPaperCases) EXPECT_DOUBLE_EQ(kPaperChain.scales().omega_from_alpha(c.alpha()), c.omega);
+}
+
 }  // namespace
 }  // namespace helicoseir::report
