@@ -21,21 +21,25 @@ endif()
 include(cmake/Dependencies.cmake)
 include(GNUInstallDirs)
 
-# One library holds every pipeline stage; each stage folder adds its own sources.
-add_library(helicoseir_lib)
-set_target_properties(helicoseir_lib PROPERTIES OUTPUT_NAME helicoseir EXPORT_NAME helicoseir)
-add_library(helicoseir::helicoseir ALIAS helicoseir_lib)
-target_include_directories(helicoseir_lib PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/helicoseir>)
-target_link_libraries(helicoseir_lib PUBLIC Eigen3::Eigen GSL::gsl Boost::headers Spectra::Spectra)
-target_compile_definitions(helicoseir_lib PUBLIC HELICOSEIR_VERSION="${PROJECT_VERSION}")
+include(cmake/Stages.cmake)
+include(cmake/EmbedText.cmake)
 
-foreach(stage common linear shooting continuation ancf dynamics compare output report)
+# The whole library under the one name that tests, benchmarks and consumers link: every stage library.
+add_library(helicoseir_lib INTERFACE)
+set_target_properties(helicoseir_lib PROPERTIES EXPORT_NAME helicoseir)
+add_library(helicoseir::helicoseir ALIAS helicoseir_lib)
+target_compile_definitions(helicoseir_lib INTERFACE HELICOSEIR_VERSION="${PROJECT_VERSION}")
+
+# The stages in layer order: each may depend only on stages before it (cmake/Stages.cmake).
+foreach(stage common chain linear shooting continuation ancf dynamics compare output report)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${stage}/CMakeLists.txt)
     add_subdirectory(src/${stage})
   endif()
 endforeach()
+helicoseir_refuse_stray_sources()
+get_property(HELICOSEIR_STAGES GLOBAL PROPERTY HELICOSEIR_STAGES)
+list(TRANSFORM HELICOSEIR_STAGES PREPEND helicoseir_ OUTPUT_VARIABLE helicoseir_stage_targets)
+target_link_libraries(helicoseir_lib INTERFACE ${helicoseir_stage_targets})
 add_subdirectory(src/cli)
 
 if(HELICOSEIR_BUILD_TESTS)

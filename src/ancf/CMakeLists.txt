@@ -1,2 +1,5 @@
-target_sources(helicoseir_lib PRIVATE CableElement.cpp CableModel.cpp EquilibriumStability.cpp ModalStability.cpp
-  StabilitySweep.cpp StaticSolver.cpp)
+helicoseir_add_stage(ancf
+  SOURCES CableElement.cpp CableModel.cpp EquilibriumStability.cpp ModalStability.cpp StabilitySweep.cpp
+    StaticSolver.cpp
+  DEPENDS common chain linear shooting
+  LIBRARIES Eigen3::Eigen Spectra::Spectra)

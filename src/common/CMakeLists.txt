@@ -1,1 +1,1 @@
-target_sources(helicoseir_lib PRIVATE AtomicFile.cpp Format.cpp OutputRun.cpp Progress.cpp TrackedFile.cpp)
+helicoseir_add_stage(common SOURCES AtomicFile.cpp Format.cpp OutputRun.cpp Progress.cpp TrackedFile.cpp)

@@ -1,1 +1,1 @@
-target_sources(helicoseir_lib PRIVATE DataFile.cpp Comparison.cpp)
+helicoseir_add_stage(compare SOURCES DataFile.cpp Comparison.cpp DEPENDS common linear continuation)

@@ -1,1 +1,4 @@
-target_sources(helicoseir_lib PRIVATE Continuation.cpp HelicoseirProblems.cpp BifurcationDiagram.cpp)
+helicoseir_add_stage(continuation
+  SOURCES Continuation.cpp HelicoseirProblems.cpp BifurcationDiagram.cpp
+  DEPENDS common linear shooting
+  LIBRARIES Eigen3::Eigen Boost::headers)

@@ -1,2 +1,4 @@
-target_sources(helicoseir_lib PRIVATE
-  MechanicalSystem.cpp GeneralizedAlpha.cpp Integrator.cpp RotatingChain.cpp Simulation.cpp)
+helicoseir_add_stage(dynamics
+  SOURCES MechanicalSystem.cpp GeneralizedAlpha.cpp Integrator.cpp RotatingChain.cpp Simulation.cpp
+  DEPENDS common shooting ancf
+  LIBRARIES Eigen3::Eigen)

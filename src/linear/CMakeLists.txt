@@ -1,1 +1,1 @@
-target_sources(helicoseir_lib PRIVATE BesselLinearization.cpp)
+helicoseir_add_stage(linear SOURCES BesselLinearization.cpp DEPENDS common LIBRARIES GSL::gsl)

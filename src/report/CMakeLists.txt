@@ -1,2 +1,4 @@
-target_sources(helicoseir_lib PRIVATE PaperCases.hpp DiagramReport.cpp ComparisonReport.cpp Json.cpp)
-target_link_libraries(helicoseir_lib PUBLIC nlohmann_json::nlohmann_json)
+helicoseir_add_stage(report SOURCES PaperCases.hpp
+  DiagramReport.cpp ComparisonReport.cpp Json.cpp
+  StabilityReport.cpp SimulationReport.cpp Reproduction.cpp
+  DEPENDS common linear shooting continuation ancf dynamics compare output LIBRARIES nlohmann_json::nlohmann_json)

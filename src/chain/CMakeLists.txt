@@ -1,0 +1,1 @@
+helicoseir_add_stage(chain SOURCES ChainProperties.cpp DEPENDS common)
