@@ -1,3 +1,4 @@
 helicoseir_add_test(test_report)
 target_sources(test_report PRIVATE StabilityReportTest.cpp)
 target_sources(test_report PRIVATE DiagramReportTest.cpp ComparisonReportTest.cpp)
+target_sources(test_report PRIVATE SimulationReportTest.cpp)
