@@ -331,6 +331,20 @@ typename CableModel<Dim>::Vector CableModel<Dim>::rotation_generator(const Vecto
 }
 
 template <int Dim>
+typename CableModel<Dim>::SparseMatrix CableModel<Dim>::gyroscopic_matrix() const {
+  SparseMatrix j(dof_, dof_);
+  if constexpr (Dim == 3) {
+    std::vector<Eigen::Triplet<double>> triplets;
+    for (int i = 0; i < dof_; i += 3) {  // (y, z) -> (-z, y), as rotation_generator
+      triplets.emplace_back(i + 1, i + 2, -1.0);
+      triplets.emplace_back(i + 2, i + 1, 1.0);
+    }
+    j.setFromTriplets(triplets.begin(), triplets.end());
+  }
+  return SparseMatrix(2.0 * chain_.omega * (mass_ * j));
+}
+
+template <int Dim>
 Eigen::ArrayXd CableModel<Dim>::position_coordinates() const {
   // Free coordinate i is component (i + Dim) mod 2 Dim of its node's {r, r'}: the top position is fixed.
   Eigen::ArrayXd w(dof_);

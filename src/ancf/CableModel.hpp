@@ -59,6 +59,11 @@ class CableModel {
 
   // Consistent mass on the free coordinates.
   const SparseMatrix& mass() const { return mass_; }
+  // The Coriolis forces of the rotating frame, -2 omega x r' per unit mass, as G q' on the left of the
+  // equations of motion: G = 2 omega M J with J the rotation generator's matrix, skew-symmetric because M
+  // acts alike on every component. Zero in the plane, where the Coriolis force is normal to the plane and
+  // taken up by the planar constraint.
+  SparseMatrix gyroscopic_matrix() const;
 
   // Q_e(q) - Q_gr - Q_cf(q); zero at a relative equilibrium.
   Vector static_residual(const Vector& q) const;

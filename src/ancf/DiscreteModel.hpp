@@ -29,8 +29,10 @@ concept DiscreteChainModel = requires(const M& model, const Eigen::VectorXd& q, 
   { model.chain() } -> std::same_as<const chain::ChainProperties&>;
   { model.with_chain(chain) } -> std::same_as<M>;
   { model.with_omega(x) } -> std::same_as<M>;       // cheaper than with_chain when only omega changes
-  // M q'' + static_residual(q) = 0 in the rotating frame; static_residual is the gradient of potential_energy.
+  // M q'' + G q' + static_residual(q) = 0 in the rotating frame; static_residual is the gradient of
+  // potential_energy, G skew (Coriolis).
   { model.mass() } -> std::convertible_to<const Eigen::SparseMatrix<double>&>;
+  { model.gyroscopic_matrix() } -> std::same_as<Eigen::SparseMatrix<double>>;  // G of M q'' + G q' + ...
   { model.static_residual(q) } -> std::same_as<Eigen::VectorXd>;
   { model.tangent_stiffness(q) } -> std::same_as<Eigen::SparseMatrix<double>>;
   model.tangent_stiffness(q, k);                   // into k, reusing its pattern

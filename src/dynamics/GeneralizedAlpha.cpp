@@ -28,24 +28,38 @@ State GeneralizedAlpha::initial_state(double t, Vector q, Vector v) const {
   if (mass_solver.info() != Eigen::Success) {
     throw InputError("the mass matrix is not positive definite: the model has a zero-mass coordinate");
   }
-  const Vector rhs = -(system_.damping() * (m * v) + system_.force(q));
+  Vector rhs = -(system_.damping() * (m * v) + system_.force(q));
+  if (const SparseMatrix* g = system_.gyroscopic()) rhs -= *g * v;
   Vector a = mass_solver.solve(rhs);
   return State{t, std::move(q), std::move(v), std::move(a)};
 }
 
 void GeneralizedAlpha::factorize(const SparseMatrix& effective, double h) {
   // A model that prunes exact zeros from K changes the pattern; only then is the analysis redone.
+  const bool gyroscopic = system_.gyroscopic() != nullptr;
   if (effective.nonZeros() != analyzed_nonzeros_) {
-    solver_.analyzePattern(effective);
+    if (gyroscopic) {
+      gyroscopic_solver_.analyzePattern(effective);
+    } else {
+      symmetric_solver_.analyzePattern(effective);
+    }
     analyzed_nonzeros_ = effective.nonZeros();
   }
-  solver_.factorize(effective);
-  if (solver_.info() != Eigen::Success) {
+  if (gyroscopic) {
+    gyroscopic_solver_.factorize(effective);
+  } else {
+    symmetric_solver_.factorize(effective);
+  }
+  if ((gyroscopic ? gyroscopic_solver_.info() : symmetric_solver_.info()) != Eigen::Success) {
     std::ostringstream m;
     m << "generalized-alpha: the effective matrix is singular at step h = " << h
       << "; try a smaller --max-step";
     throw ConvergenceError(m.str());
   }
+}
+
+Vector GeneralizedAlpha::solve(const Vector& rhs) const {
+  return system_.gyroscopic() != nullptr ? Vector(gyroscopic_solver_.solve(rhs)) : Vector(symmetric_solver_.solve(rhs));
 }
 
 NewtonReport GeneralizedAlpha::step(const State& c, double h, State& next) {
@@ -69,11 +83,15 @@ NewtonReport GeneralizedAlpha::step(const State& c, double h, State& next) {
     const Vector q_f = (1.0 - alpha_f_) * next.q + alpha_f_ * c.q;
     const Vector inertia = (1.0 - alpha_m_) * next.a + alpha_m_ * c.a;
     const Vector velocity = (1.0 - alpha_f_) * next.v + alpha_f_ * c.v;
-    const Vector residual = m * (inertia + damping * velocity) + system_.force(q_f);
+    Vector residual = m * (inertia + damping * velocity) + system_.force(q_f);
     SparseMatrix effective = (1.0 - alpha_f_) * system_.stiffness(q_f);
     effective += mass_coefficient_ * m;
+    if (const SparseMatrix* g = system_.gyroscopic()) {
+      residual += *g * velocity;
+      effective += ((1.0 - alpha_f_) * dv_dq) * *g;
+    }
     factorize(effective, h);
-    const Vector dq = solver_.solve(-residual);
+    const Vector dq = solve(-residual);
     next.q += dq;
     const double scale = std::max(1.0, next.q.lpNorm<Eigen::Infinity>());
     report.last_correction = dq.lpNorm<Eigen::Infinity>() / scale;
@@ -91,7 +109,7 @@ NewtonReport GeneralizedAlpha::step(const State& c, double h, State& next) {
 
 Vector GeneralizedAlpha::local_error(const State& current, const State& next, double h) const {
   const Vector raw = (h * h * (beta_ - 1.0 / 6.0)) * (next.a - current.a);
-  return solver_.solve(mass_coefficient_ * (system_.mass() * raw));
+  return solve(mass_coefficient_ * (system_.mass() * raw));
 }
 
 }  // namespace helicoseir::dynamics

@@ -5,8 +5,10 @@
 // unresolved axial vibrations that an almost inextensible chain carries, which the trapezoidal rule
 // (rho_infinity = 1) would keep forever. Each step solves the balance at the intermediate times
 // t_{n+1-alpha_m}, t_{n+1-alpha_f} by Newton with the analytic tangent; the effective matrix
-// c M + (1 - alpha_f) K has a fixed sparsity pattern, so its symbolic factorization is computed once.
+// c M + c_v G + (1 - alpha_f) K has a fixed sparsity pattern, so its symbolic factorization is computed
+// once. It is symmetric (LDL^T) unless the system has gyroscopic forces G (then LU).
 #include <Eigen/SparseCholesky>
+#include <Eigen/SparseLU>
 
 #include "dynamics/MechanicalSystem.hpp"
 
@@ -50,11 +52,13 @@ class GeneralizedAlpha {
 
  private:
   void factorize(const SparseMatrix& effective, double h);
+  Vector solve(const Vector& rhs) const;
 
   const MechanicalSystem& system_;
   GeneralizedAlphaOptions options_;
   double alpha_m_, alpha_f_, beta_, gamma_;
-  Eigen::SimplicialLDLT<SparseMatrix> solver_;
+  Eigen::SimplicialLDLT<SparseMatrix> symmetric_solver_;
+  Eigen::SparseLU<SparseMatrix> gyroscopic_solver_;  // used when system_.gyroscopic() is set
   Eigen::Index analyzed_nonzeros_ = -1;
   double mass_coefficient_ = 0.0;  // c in the last Newton matrix c M + (1 - alpha_f) K
 };

@@ -1,7 +1,8 @@
 #pragma once
-// The class of models the integrator advances: M q'' + gamma M q' + f(q) = 0 with a constant symmetric
-// positive definite mass matrix M, mass-proportional (Rayleigh) damping gamma >= 0 and a conservative
-// force f = dU/dq with an analytic tangent K = df/dq. The system only evaluates; steppers and drivers
+// The class of models the integrator advances: M q'' + (gamma M + G) q' + f(q) = 0 with a constant
+// symmetric positive definite mass matrix M, mass-proportional (Rayleigh) damping gamma >= 0, a constant
+// skew-symmetric gyroscopic matrix G (Coriolis forces; they do no work) and a conservative force
+// f = dU/dq with an analytic tangent K = df/dq. The system only evaluates; steppers and drivers
 // own the time stepping (the system / stepper / observer split of Boost.Odeint).
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
@@ -17,6 +18,9 @@ class MechanicalSystem {
   virtual const SparseMatrix& mass() const = 0;
   // gamma in the damping force -gamma M q'.
   virtual double damping() const = 0;
+  // G, or nullptr for a system without gyroscopic forces (then every matrix the stepper solves with is
+  // symmetric).
+  virtual const SparseMatrix* gyroscopic() const { return nullptr; }
   virtual Vector force(const Vector& q) const = 0;
   virtual SparseMatrix stiffness(const Vector& q) const = 0;
   virtual double potential_energy(const Vector& q) const = 0;
@@ -33,7 +37,7 @@ struct State {
 };
 
 double kinetic_energy(const MechanicalSystem& system, const Vector& v);
-// Kinetic plus potential energy; conserved when gamma = 0.
+// Kinetic plus potential energy; conserved when gamma = 0 (G does no work).
 double total_energy(const MechanicalSystem& system, const State& state);
 
 }  // namespace helicoseir::dynamics

@@ -1,8 +1,9 @@
 #pragma once
 // A discrete chain in the frame rotating with omega about the vertical x axis, as a MechanicalSystem:
-//   M e'' + gamma M e' + Q_e(e) - Q_gr - Q_cf(e) = 0          (paper eq. 13 with Rayleigh damping)
-// The in-plane problem has no Coriolis term (it is normal to the plane), so the rotating-frame energy
-// 1/2 e'^T M e' + U_el + U_grav - 1/2 omega^2 integral mu y^2 is conserved when gamma = 0.
+//   M e'' + (gamma M + G) e' + Q_e(e) - Q_gr - Q_cf(e) = 0     (paper eq. 13 with Rayleigh damping)
+// with the Coriolis matrix G of the model: zero in the plane (the Coriolis force is normal to it), 2 omega
+// M J in space. G does no work, so the rotating-frame energy 1/2 e'^T M e' + U_el + U_grav
+// - 1/2 omega^2 integral mu |r_radial|^2 is conserved when gamma = 0.
 #include <vector>
 
 #include "ancf/DiscreteModel.hpp"
@@ -17,11 +18,13 @@ template <ancf::DiscreteChainModel Model>
 class RotatingChain : public MechanicalSystem {
  public:
   // Keeps a reference to `model`, which must outlive the system. Throws InputError for gamma < 0.
-  RotatingChain(const Model& model, double damping) : model_(model), damping_(checked_damping(damping)) {}
+  RotatingChain(const Model& model, double damping)
+      : model_(model), damping_(checked_damping(damping)), gyroscopic_(model.gyroscopic_matrix()) {}
 
   const Model& model() const { return model_; }
   const SparseMatrix& mass() const override { return model_.mass(); }
   double damping() const override { return damping_; }
+  const SparseMatrix* gyroscopic() const override { return gyroscopic_.nonZeros() > 0 ? &gyroscopic_ : nullptr; }
   Vector force(const Vector& q) const override { return model_.static_residual(q); }
   SparseMatrix stiffness(const Vector& q) const override { return model_.tangent_stiffness(q); }
   double potential_energy(const Vector& q) const override { return model_.potential_energy(q); }
@@ -33,6 +36,7 @@ class RotatingChain : public MechanicalSystem {
  private:
   const Model& model_;
   double damping_;
+  SparseMatrix gyroscopic_;
 };
 
 // Signed distance of the free end from the axis (its y in the plane of the shape).

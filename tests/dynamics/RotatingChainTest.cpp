@@ -1,9 +1,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <complex>
 #include <map>
 
+#include "ancf/EquilibriumStability.hpp"
 #include "ancf/ModalStability.hpp"
+#include "ancf/StaticSolver.hpp"
+#include "dynamics/GeneralizedAlpha.hpp"
 #include "dynamics/RotatingChain.hpp"
 #include "dynamics/Simulation.hpp"
 
@@ -115,6 +119,48 @@ TEST_P(PaperCase, DampedEnergyDecreasesMonotonically) {
 }
 
 INSTANTIATE_TEST_SUITE_P(SecondAndThirdForm, PaperCase, ::testing::Values(2, 3));
+
+// The Coriolis force in space. Below alpha_1 the hanging chain's small lateral motion is, in the inertial
+// frame, that of a chain at rest: u = y + i z obeys a real, isotropic equation with frequencies W_k. Seen
+// from the rotating frame it is w = exp(-i omega t) u. Started in the rotating frame at rest from the
+// lowest lateral mode's shape, the inertial start velocity is i omega u, so only that mode moves:
+//   w(t) = a exp(-i omega t) (cos W t + i (omega / W) sin W t),   W^2 = lambda_1 + omega^2,
+// with lambda_1 the rotating-frame eigenvalue of K v = lambda M v. Without Coriolis forces z would stay 0;
+// with the wrong sign the displacement would turn the other way.
+TEST(RotatingChain, CoriolisForcesTurnTheHangingChainsOscillationAgainstTheRotation) {
+  ancf::AnalysisOptions options;
+  options.elements = 16;
+  options.axial_stiffness = 1e4;
+  const double alpha = 0.5;  // below alpha_1 = 1.446: the vertical state is stable
+  const ancf::CableModel<2> planar = ancf::make_model(alpha, options);
+  const ancf::CableModel<3> spatial = ancf::make_model<3>(alpha, options);
+  const ancf::EquilibriumStability vertical = ancf::analyze_vertical(planar, options);
+  const double lambda = vertical.modal.eigenvalues.front();
+  const Eigen::VectorXd v2 = vertical.modal.eigenvectors.col(0);
+  Eigen::VectorXd mode = Eigen::VectorXd::Zero(spatial.dof());  // embedded in space, along y
+  for (int block = 0; block < v2.size() / 2; ++block) mode.segment<2>(3 * block) = v2.segment<2>(2 * block);
+  const Eigen::VectorXd turned = spatial.rotation_generator(mode);  // the same shape along z
+  const Eigen::VectorXd rest = ancf::solve_static(spatial, spatial.vertical_state()).q;
+
+  const double a = 1e-4, omega = std::sqrt(alpha), w = std::sqrt(lambda + alpha);
+  const RotatingChain<ancf::CableModel<3>> system(spatial, 0.0);
+  GeneralizedAlpha stepper(system, {.rho_infinity = 1.0, .newton_tolerance = 1e-13});
+  State state = stepper.initial_state(0.0, rest + a * mode, Eigen::VectorXd::Zero(spatial.dof()));
+  const double h = 2e-3;  // the step's error, O(h^2), is about 2e-6 a at t = 5; the tolerance is 2e-5 a
+  for (int step = 1; step <= 2500; ++step) {
+    State next;
+    ASSERT_TRUE(stepper.step(state, h, next).converged);
+    state = next;
+    if (step % 500 != 0) continue;
+    const Eigen::VectorXd m_displacement = spatial.mass() * (state.q - rest);
+    const std::complex<double> measured(mode.dot(m_displacement), turned.dot(m_displacement));
+    const double t = state.t;
+    const std::complex<double> expected =
+        a * std::exp(std::complex<double>(0.0, -omega * t)) *
+        std::complex<double>(std::cos(w * t), omega / w * std::sin(w * t));
+    EXPECT_LT(std::abs(measured - expected), 2e-5 * a) << "t = " << t << ": " << measured << " vs " << expected;
+  }
+}
 
 }  // namespace
 }  // namespace helicoseir::dynamics
