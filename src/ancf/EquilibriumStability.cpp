@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "common/Errors.hpp"
@@ -224,7 +225,7 @@ Eigen::VectorXd onset_start(const Model& model, const shooting::Equilibrium& e,
   double previous_y2 = 0.0, previous_alpha = discrete;
   for (int correction = 0; correction < 12; ++correction) {
     const AmplitudeSolution branch = solve_static_at_amplitude(model, q, y, options.statics);
-    if (!branch.converged) break;
+    if (!branch.converged()) break;
     q = branch.q;
     if (std::abs(branch.alpha - alpha) <= 1e-12 * alpha) return q;
     const double y2 = y * y;
@@ -293,6 +294,20 @@ Model with_bending(const Model& model, double ei) {
   return model.with_chain(p);
 }
 
+// One stage of the continuation in EI: the equilibrium of `stiffer` from q, if the statics converge and stay
+// on the mode's branch.
+template <DiscreteChainModel Model>
+std::optional<Eigen::VectorXd> bending_stage(const Model& stiffer, const Eigen::VectorXd& q, int mode,
+                                             const AnalysisOptions& options) {
+  try {
+    Eigen::VectorXd next = solve_static(stiffer, q, options.statics).q;
+    if (nodal_sign_changes(stiffer, next) != mode - 1) return std::nullopt;
+    return next;
+  } catch (const ConvergenceError&) {
+    return std::nullopt;  // solve_static reports failure by exception: the stage is retried smaller
+  }
+}
+
 // The continuum seed has no bending stiffness, and a stiff cable's equilibrium lies far from it. Starting
 // from the EI = 0 discrete equilibrium, EI is raised tenfold per stage from 1e-4 of the target (a failed
 // stage is retried with the square root of its factor), each stage from the last one, until the target
@@ -308,26 +323,23 @@ Eigen::VectorXd continue_in_bending(const Model& model, const shooting::Equilibr
   double reached = 0.0, factor = 10.0;
   double ei = 1e-4 * target;
   while (reached < target) {
-    try {
-      const Model stiffer = with_bending(model, ei);
-      Eigen::VectorXd next = solve_static(stiffer, q, options.statics).q;
-      if (nodal_sign_changes(stiffer, next) != e.mode - 1) throw ConvergenceError("left the branch");
-      q = std::move(next);
+    if (std::optional<Eigen::VectorXd> next = bending_stage(with_bending(model, ei), q, e.mode, options)) {
+      q = std::move(*next);
       reached = ei;
       ei = std::min(target, ei * factor);
-    } catch (const ConvergenceError&) {
-      factor = std::sqrt(factor);
-      if (factor < 1.05) {
-        std::ostringstream msg;
-        msg.precision(4);
-        msg << "the mode-" << e.mode << " equilibrium at alpha = " << e.alpha << " was followed from EI = 0 to EI = "
-            << reached << " (mu g l^3) but not to EI = " << ei << " and beyond: bending stiffness raises the"
-            << " branch points, so at EI = " << target << " the mode may not exist at this alpha (try a smaller"
-            << " --ei or a larger alpha)";
-        throw DiscreteModeAbsent(msg.str());
-      }
-      ei = std::min(target, (reached > 0.0 ? reached : 1e-4 * target / 10.0) * factor);
+      continue;
     }
+    factor = std::sqrt(factor);
+    if (factor < 1.05) {
+      std::ostringstream msg;
+      msg.precision(4);
+      msg << "the mode-" << e.mode << " equilibrium at alpha = " << e.alpha << " was followed from EI = 0 to EI = "
+          << reached << " (mu g l^3) but not to EI = " << ei << " and beyond: bending stiffness raises the"
+          << " branch points, so at EI = " << target << " the mode may not exist at this alpha (try a smaller"
+          << " --ei or a larger alpha)";
+      throw DiscreteModeAbsent(msg.str());
+    }
+    ei = std::min(target, (reached > 0.0 ? reached : 1e-4 * target / 10.0) * factor);
   }
   return q;
 }

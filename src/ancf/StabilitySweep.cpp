@@ -122,8 +122,10 @@ void sweep_branch(BranchStability& branch, const SweepOptions& options,
       predictor.add(e.y_free, branch.points.back().q - seed);
       previous = e;
       has_previous = true;
+    } catch (const DiscreteModeAbsent& absent) {
+      branch.failures.push_back({alpha, absent.what(), SweepFailure::Kind::ModeAbsent});
     } catch (const ConvergenceError& failure) {
-      branch.failures.push_back({alpha, failure.what()});
+      branch.failures.push_back({alpha, failure.what(), SweepFailure::Kind::NotConverged});
     }
   }
 }

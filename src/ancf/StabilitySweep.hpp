@@ -22,8 +22,13 @@ struct SweepOptions {
 // A sweep point whose shooting or statics did not converge (typically just above a branch point, where the
 // discrete equilibrium's amplitude is small and Newton's region of convergence with it).
 struct SweepFailure {
+  enum class Kind {
+    NotConverged,                    // shooting or statics did not converge (a numerical failure)
+    ModeAbsent,                      // the discrete mode does not exist there (DiscreteModeAbsent)
+  };
   double alpha;
-  std::string reason;                // the ConvergenceError's message
+  std::string reason;                // the ConvergenceError's message, for the reports
+  Kind kind = Kind::NotConverged;
 };
 
 struct BranchStability {

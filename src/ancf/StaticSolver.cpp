@@ -28,10 +28,10 @@ double tolerance_with_floor(const Model& model, const StaticOptions& options) {
 }
 
 struct NewtonOutcome {
-  bool converged = false;
+  NewtonFailure failure = NewtonFailure::IterationLimit;
   int iterations = 0;
   double residual = 0.0;  // relative
-  std::string failure;
+  bool converged() const { return failure == NewtonFailure::None; }
 };
 
 // Newton from q (updated in place) with backtracking on |r|_2.
@@ -46,11 +46,11 @@ NewtonOutcome newton(const Model& model, Eigen::VectorXd& q, const StaticOptions
   out.residual = r.lpNorm<Eigen::Infinity>() / scale;
   while (out.iterations < options.max_iterations) {
     if (!std::isfinite(out.residual)) {
-      out.failure = "the residual is not finite";
+      out.failure = NewtonFailure::ResidualNotFinite;
       return out;
     }
     if (out.residual <= tolerance) {
-      out.converged = true;
+      out.failure = NewtonFailure::None;
       return out;
     }
     model.tangent_stiffness(q, k);
@@ -58,7 +58,7 @@ NewtonOutcome newton(const Model& model, Eigen::VectorXd& q, const StaticOptions
     ldlt.factorize(k);
     ++out.iterations;
     if (ldlt.info() != Eigen::Success) {
-      out.failure = "the tangent stiffness is singular";
+      out.failure = NewtonFailure::SingularTangent;
       return out;
     }
     const Eigen::VectorXd dq = ldlt.solve(r);
@@ -76,12 +76,11 @@ NewtonOutcome newton(const Model& model, Eigen::VectorXd& q, const StaticOptions
     r = std::move(r_trial);
     out.residual = r.lpNorm<Eigen::Infinity>() / scale;
     if (stalled) {
-      out.failure = "the line search found no decrease of the residual";
+      out.failure = NewtonFailure::LineSearchStalled;
       return out;
     }
   }
-  out.converged = out.residual <= tolerance;
-  if (!out.converged) out.failure = "the iteration limit was reached";
+  out.failure = out.residual <= tolerance ? NewtonFailure::None : NewtonFailure::IterationLimit;
   return out;
 }
 
@@ -108,6 +107,7 @@ NewtonOutcome continue_in_ea(const Model& model, const Eigen::VectorXd& start, c
   int softenings = 0;
   std::vector<std::pair<double, Eigen::VectorXd>> solved;
   NewtonOutcome last;
+  last.failure = NewtonFailure::StageLimit;  // when no stage runs at all
   for (int stage = 0; stage < options.max_ea_stages; ++stage) {
     Eigen::VectorXd q = solved.empty() ? start : solved.back().second;
     if (solved.size() >= 2) {
@@ -120,11 +120,11 @@ NewtonOutcome continue_in_ea(const Model& model, const Eigen::VectorXd& start, c
     solution.residual = last.residual;
     ++solution.ea_stages;
     failed_ea = ea;
-    if (last.converged && ea == target) {
+    if (last.converged() && ea == target) {
       solution.q = std::move(q);
       return last;
     }
-    if (last.converged) {
+    if (last.converged()) {
       solved.emplace_back(ea, std::move(q));
       factor = std::min(10.0, factor * factor);
       ea = std::min(target, ea * factor);
@@ -137,12 +137,23 @@ NewtonOutcome continue_in_ea(const Model& model, const Eigen::VectorXd& start, c
       ea = std::min(target, solved.back().first * factor);
     }
   }
-  last.converged = false;
-  if (last.failure.empty()) last.failure = "the stage limit was reached";
+  if (last.converged()) last.failure = NewtonFailure::StageLimit;
   return last;
 }
 
 }  // namespace
+
+const char* describe(NewtonFailure failure) {
+  switch (failure) {
+    case NewtonFailure::None: return "converged";
+    case NewtonFailure::ResidualNotFinite: return "the residual is not finite";
+    case NewtonFailure::SingularTangent: return "the tangent stiffness is singular";
+    case NewtonFailure::LineSearchStalled: return "the line search found no decrease of the residual";
+    case NewtonFailure::IterationLimit: return "the iteration limit was reached";
+    case NewtonFailure::StageLimit: return "the stage limit was reached";
+  }
+  return "unknown";
+}
 
 template <DiscreteChainModel Model>
 StaticSolution solve_static(const Model& model, const Eigen::VectorXd& start,
@@ -158,17 +169,17 @@ StaticSolution solve_static(const Model& model, const Eigen::VectorXd& start,
   const NewtonOutcome direct = newton(model, solution.q, direct_options);
   solution.iterations = direct.iterations;
   solution.residual = direct.residual;
-  if (direct.converged) return solution;
+  if (direct.converged()) return solution;
 
   double failed_ea = 0.0;
   const NewtonOutcome o = continue_in_ea(model, start, options, solution, failed_ea);
-  if (o.converged) return solution;
+  if (o.converged()) return solution;
   std::ostringstream msg;
   msg << "static equilibrium of the ANCF cable (" << model.elements() << " elements, EA = "
-      << model.chain().axial_stiffness << ") did not converge: directly " << direct.failure
+      << model.chain().axial_stiffness << ") did not converge: directly " << describe(direct.failure)
       << " (relative residual " << direct.residual << " after " << direct.iterations
       << " Newton iterations); the EA continuation then failed at EA = " << failed_ea << " (after "
-      << solution.ea_stages << " stages, " << o.failure << ", relative residual " << o.residual << " after "
+      << solution.ea_stages << " stages, " << describe(o.failure) << ", relative residual " << o.residual << " after "
       << o.iterations << " iterations).";
   throw ConvergenceError(msg.str());
 }
@@ -213,10 +224,13 @@ AmplitudeSolution solve_static_at_amplitude(const Model& model, const Eigen::Vec
     const Model at = model.with_omega(omega_at(model.chain(), out.alpha));
     const double dalpha = bordered_step(at, out.q, y_free, ldlt, k, out.iterations == 0, r, dq);
     out.residual = r.lpNorm<Eigen::Infinity>() / force_scale(at.chain());
-    if (!std::isfinite(dalpha) || !(out.alpha + dalpha > 0.0)) break;
+    if (!std::isfinite(dalpha) || !(out.alpha + dalpha > 0.0)) {
+      out.failure = std::isfinite(dalpha) ? NewtonFailure::LineSearchStalled : NewtonFailure::SingularTangent;
+      return out;
+    }
     if (out.residual <= tolerance_with_floor(at, options) &&
         std::abs(dalpha) <= 1e-13 * out.alpha) {
-      out.converged = true;
+      out.failure = NewtonFailure::None;
       return out;
     }
     out.q += dq;

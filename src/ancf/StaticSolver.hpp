@@ -19,6 +19,17 @@ struct StaticOptions {
   int max_ea_stages = 40;           // continuation stages, failed ones included
 };
 
+// Why a Newton run stopped short of the tolerance (the outcome's status; messages are built from it).
+enum class NewtonFailure {
+  None,                  // converged
+  ResidualNotFinite,
+  SingularTangent,
+  LineSearchStalled,     // no decrease of the residual along the Newton direction
+  IterationLimit,
+  StageLimit,            // the EA continuation used up its stages
+};
+const char* describe(NewtonFailure failure);
+
 struct StaticSolution {
   Eigen::VectorXd q;
   int iterations = 0;               // Newton iterations over all stages
@@ -40,7 +51,8 @@ struct AmplitudeSolution {
   double alpha = 0.0;
   int iterations = 0;
   double residual = 0.0;   // relative, as StaticOptions::tolerance
-  bool converged = false;
+  NewtonFailure failure = NewtonFailure::IterationLimit;
+  bool converged() const { return failure == NewtonFailure::None; }
 };
 template <DiscreteChainModel Model>
 AmplitudeSolution solve_static_at_amplitude(const Model& model, const Eigen::VectorXd& start,

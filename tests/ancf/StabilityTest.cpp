@@ -184,7 +184,7 @@ TEST(Sweep, APointThatDoesNotConvergeIsRecordedAndTheSweepGoesOn) {
   ASSERT_EQ(branches[0].failures.size(), 3u);
   for (const SweepFailure& f : branches[0].failures) {
     EXPECT_GT(f.alpha, linear::critical_alpha(2));
-    EXPECT_NE(f.reason.find("did not converge"), std::string::npos) << f.reason;
+    EXPECT_EQ(f.kind, SweepFailure::Kind::NotConverged) << f.reason;
   }
   // The next branch is swept all the same.
   EXPECT_EQ(branches[1].points.size() + branches[1].failures.size(), 3u);
@@ -307,6 +307,15 @@ TEST(Stability, BendingStiffnessIsReachedByContinuationOrTheModeIsAbsent) {
   EXPECT_EQ(analyze_vertical(14.7, options).modal.unstable_count, 1);
   options.bending_stiffness = 16.0;
   EXPECT_THROW(analyze_mode(14.7, 2, options), DiscreteModeAbsent);
+  // A sweep records such a point by its kind, not only by its message.
+  SweepOptions sweep;
+  sweep.modes = {2};
+  sweep.alpha_max = 14.7;
+  sweep.points = 1;
+  sweep.analysis = options;
+  const BranchStability branch = sweep_stability(sweep).front();
+  ASSERT_EQ(branch.failures.size(), 1u);
+  EXPECT_EQ(branch.failures.front().kind, SweepFailure::Kind::ModeAbsent);
 }
 
 }  // namespace
