@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "cli/Commands.hpp"
+#include "cli/ExampleData.hpp"
 #include "common/AtomicFile.hpp"
 #include "common/Format.hpp"
 #include "common/Progress.hpp"
@@ -16,14 +17,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The comparison data, read and checked before any work (InputError naming the file and the line): a
-// file given with --data must be valid; the shipped example, the default, is absent when the binary runs
-// away from its source tree, and the comparison is then skipped.
-std::optional<std::string> checked_comparison_data(const ReproduceOptions& o) {
-  if (!o.data && !fs::exists(HELICOSEIR_EXAMPLE_DATA)) return std::nullopt;
-  const std::string path = o.data.value_or(HELICOSEIR_EXAMPLE_DATA);
-  report::read_checked_data(path);
-  return path;
+// The comparison data, read and checked before any work (InputError naming the file and the line): the
+// file given with --data, or the shipped example compiled into the binary.
+void set_comparison_data(const ReproduceOptions& o, report::ReproductionSettings& settings) {
+  settings.comparison_name = o.data.value_or(std::string(kExampleComparisonName));
+  settings.comparison_data = o.data ? report::read_checked_data(*o.data)
+                                    : report::parse_checked_data(example_comparison_data(), settings.comparison_name);
 }
 
 }  // namespace
@@ -32,8 +31,7 @@ int run_reproduce(const ReproduceOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   const fs::path out = o.out;
   report::ReproductionSettings settings;
-  settings.comparison_data = checked_comparison_data(o);
-  settings.missing_data = HELICOSEIR_EXAMPLE_DATA;
+  set_comparison_data(o, settings);
   ensure_writable_directory(out);
   OutputRun outputs(out);  // every stage's files are renamed together at the end
   const Progress progress(o.quiet);

@@ -6,7 +6,7 @@ namespace helicoseir::cli {
 
 struct ReproduceOptions {
   std::string out = "results";
-  std::optional<std::string> data;  // comparison data; none: the shipped example, skipped when it is not there
+  std::optional<std::string> data;  // comparison data; none: the shipped example (compiled in)
   bool quiet = false;
 };
 

@@ -36,12 +36,19 @@ DiagramOverlay data_overlay(const std::vector<compare::Residual>& residuals) {
            "title 'data (y_{free}, alpha_{critical})'"}};
 }
 
+std::vector<compare::DataPoint> checked(std::vector<compare::DataPoint> data, const std::string& name) {
+  continuation::validate(compare::settings_for(data, name));
+  return data;
+}
+
 }  // namespace
 
 std::vector<compare::DataPoint> read_checked_data(const std::string& path) {
-  std::vector<compare::DataPoint> data = compare::read_data_file(path);
-  continuation::validate(compare::settings_for(data, path));
-  return data;
+  return checked(compare::read_data_file(path), path);
+}
+
+std::vector<compare::DataPoint> parse_checked_data(std::string_view text, const std::string& name) {
+  return checked(compare::parse_data(text, name), name);
 }
 
 bool write_comparison(const std::filesystem::path& dir, const compare::Comparison& c, bool log_alpha) {

@@ -3,6 +3,7 @@
 // (comparison.png/.svg, data in comparison_points.csv), and the one-line summary.
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "compare/Comparison.hpp"
@@ -14,6 +15,8 @@ namespace helicoseir::report {
 // modes and alpha within the diagram's range): InputError naming the file and the line. Cheap, so that
 // callers can run it before any work.
 std::vector<compare::DataPoint> read_checked_data(const std::string& path);
+// The same for data held in memory (the example compiled into the binary); `name` stands for the file.
+std::vector<compare::DataPoint> parse_checked_data(std::string_view text, const std::string& name);
 
 // residuals.csv and the comparison figure rendered into `dir`; true when the figure was drawn.
 bool write_comparison(const std::filesystem::path& dir, const compare::Comparison& c, bool log_alpha);

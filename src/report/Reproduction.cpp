@@ -138,13 +138,9 @@ std::string simulation_section(const fs::path& out) {
 }
 
 std::string comparison_section(const fs::path& out, const ReproductionSettings& settings) {
-  if (!settings.comparison_data) {
-    return "## Comparison with data\n\nSkipped: the shipped example data `" + settings.missing_data +
-           "` is not there (give `--data FILE`).\n\n";
-  }
-  const std::string& data = *settings.comparison_data;
-  write_comparison(stage_folder(out, "comparison"), compare::compare(read_checked_data(data), data), false);
-  return "## Comparison with data\n\nThe model against the points of `" + fs::path(data).filename().string() +
+  const std::string& name = settings.comparison_name;
+  write_comparison(stage_folder(out, "comparison"), compare::compare(settings.comparison_data, name), false);
+  return "## Comparison with data\n\nThe model against the points of `" + fs::path(name).filename().string() +
          "` ([residuals.csv](comparison/residuals.csv)).\n\n![comparison](comparison/comparison.png)\n\n";
 }
 

@@ -4,11 +4,11 @@
 // a library call that writes its files and returns its section of report.md.
 #include <filesystem>
 #include <functional>
-#include <optional>
 #include <string>
 #include <vector>
 
 #include "ancf/EquilibriumStability.hpp"
+#include "compare/DataFile.hpp"
 #include "shooting/ShootingSolver.hpp"
 
 namespace helicoseir::report {
@@ -16,8 +16,8 @@ namespace helicoseir::report {
 struct ReproductionSettings {
   shooting::ShootingOptions shooting;                                // the paper's shapes and the diagram
   shooting::ShootingOptions stability_seed = ancf::seed_shooting_options();  // the ANCF statics' seeds
-  std::optional<std::string> comparison_data;  // checked beforehand (read_checked_data); none: skipped
-  std::string missing_data;                    // the file named when the comparison is skipped
+  std::vector<compare::DataPoint> comparison_data;  // checked beforehand (read_checked_data, parse_checked_data)
+  std::string comparison_name;                      // their file, as messages and report.md name it
 };
 
 struct ReproductionStage {
