@@ -140,7 +140,8 @@ expect "reproduce bad data creates nothing" test ! -e "$work/rep"
 hostile_common=("" " " " 5" "5 " "0x10" "0x1p3" "12abc" "inf" "nan" "+-1" "++1")
 hostile_real=("${hostile_common[@]}" "1e309" "-1e309" "1e-320" "1e-400")
 hostile_integer=("${hostile_common[@]}" "1e3" "1.5" "1e309" "1e-320" "99999999999999999999")
-hostile_range=("${hostile_common[@]}" "1e3" "1.5" "1e309" "3-1" "1-" "-" "0x1-0x3")
+hostile_range=("${hostile_common[@]}" "1e3" "1e1" "1.5" "1e309" "3-1" "1-" "-" "-3" "0x1" "0x1-0x3" "1-0x3" " 1" "1 -2"
+  "a-b" "1-2-3")
 never="$work/never"
 real_options=(
   "critical|--length" "critical|--gravity"
@@ -207,6 +208,48 @@ check "stability mode -0 is the vertical state" 0 '"mode": 0,' -- stability --mo
 expect "stability points 010 is ten points" test "$(grep -c '^1,' "$work/p10/stability.csv")" -eq 10
 "$bin" diagram --modes 08-09 --alpha-max 200 --out "$work/m89" --quiet >/dev/null 2>&1
 expect "diagram modes 08-09" test "$(tail -n +2 "$work/m89/branches.csv" | cut -d, -f1 | sort -un | tr '\n' ' ')" = "0 8 9 "
+
+# The option validators, as the former unit test of cli/Validators.hpp had them, through the binary.
+# Integers are decimal with an optional sign; each refusal names the value and the range exactly.
+expect "critical modes 0099 is 99 rows" test "$("$bin" critical --modes 0099 2>&1 | grep -c '^[0-9]')" -eq 99
+expect "critical modes +7 is seven rows" test "$("$bin" critical --modes +7 2>&1 | grep -c '^[0-9]')" -eq 7
+check "stability mode -010 is an integer, out of range" 2 "^helicoseir: --mode: -010 is out of range; valid: an integer from 0 to 50 " -- stability --mode -010 --alpha 5
+check "critical modes 0x10" 2 "^helicoseir: --modes: '0x10' is not an integer in decimal notation; valid: an integer from 1 to 100000 " -- critical --modes 0x10
+check "critical modes 100001" 2 "^helicoseir: --modes: 100001 is out of range; valid: an integer from 1 to 100000 " -- critical --modes 100001
+check "alpha ' 5'" 2 "^helicoseir: --alpha: ' 5' is not a number in decimal notation; valid: 0 < alpha <= 1e4 " -- solve --alpha " 5" --mode 1
+check "alpha 2e4" 2 "^helicoseir: --alpha: 2e4 is out of range; valid: 0 < alpha <= 1e4 " -- solve --alpha 2e4 --mode 1
+for tiny_or_huge in 1e-320 1e309; do
+  check "alpha $tiny_or_huge" 2 "^helicoseir: --alpha: $tiny_or_huge is out of range for a double \(magnitudes 2.2e-308 to 1.8e308, or 0\); valid: 0 < alpha <= 1e4 " -- solve --alpha $tiny_or_huge --mode 1
+done
+expect "length +2.5e-3 is 0.0025" test "$("$bin" critical --modes 3 --length +2.5e-3 2>&1)" = "$("$bin" critical --modes 3 --length 0.0025 2>&1)"
+# Mode ranges: N or N-M, decimal, 1 <= N <= M <= 63 (the modes born below alpha = 1e4).
+check "diagram modes 0-3" 2 "^helicoseir: --modes: 0-3 is out of range; valid: N or N-M with 1 <= N <= M <= 63 " -- diagram --modes 0-3
+check "diagram modes 3-1" 2 "^helicoseir: --modes: '3-1' is not a range of modes; valid: N or N-M with 1 <= N <= M <= 63 " -- diagram --modes 3-1
+check "diagram modes 010-012 is 10-12" 2 "alpha-max = 5 is out of range: mode 12 needs alpha-max in \(alpha_12 = " -- diagram --modes 010-012 --alpha-max 5
+check "diagram modes 7" 2 "mode 7 needs alpha-max" -- diagram --modes 7 --alpha-max 5
+check "diagram modes 63" 2 "mode 63 needs alpha-max in \(alpha_63 = 9715.60854395304, 10000\]" -- diagram --modes 63 --alpha-max 5
+# A value arrives in the option as the very double its text names, not a neighbour: CLI11 reads the text
+# again after the validator. At alpha_n (printed to 17 digits by the refusal right above it) a label is
+# refused and one double above it is accepted (the run then stops at its unwritable --out). And across
+# the whole range of doubles, --length reaches the library as given (echoed to 15 digits in a refusal).
+if command -v python3 >/dev/null; then
+  for n in 1 2 10 30 63; do
+    approx=$("$bin" critical --modes $n 2>/dev/null | tail -1 | cut -d, -f3)
+    alpha_n=$("$bin" solve --alpha "$(python3 -c "print('%.17g' % ($approx * (1 + 2e-14)))")" --mode $n 2>&1 |
+      sed -n "s/.*farther from alpha_$n = \([0-9.e+-]*\)$/\1/p")
+    above=$(python3 -c "import math; print('%.17g' % math.nextafter($alpha_n, math.inf))")
+    check "label at alpha_$n = $alpha_n refused" 2 "labelled alpha .* is out of range: need alpha_$n" -- diagram --modes $n --alpha-max 1e4 --at "$alpha_n" --out /proc/none/x
+    check "label one double above alpha_$n accepted" 2 "^helicoseir: --out '/proc/none/x' is not a folder" -- diagram --modes $n --alpha-max 1e4 --at "$above" --out /proc/none/x
+  done
+  lengths=$(python3 -c "
+import random, struct
+r = random.Random(20261215)
+print(' '.join('%.17g' % struct.unpack('<d', struct.pack('<Q', r.randint(0x0410000000000000, 0x7fefffffffffffff)))[0] for _ in range(40)))")
+  for l in $lengths; do
+    echoed=$("$bin" solve --omega 1e150 --length "$l" --mode 1 2>&1 | sed -n 's/.*with l = \([^ ]*\) m and.*/\1/p')
+    expect "length $l arrives" python3 -c "import sys; sys.exit(float('$echoed') != float('%.15g' % $l))"
+  done
+fi
 
 # Results that cannot be written are a failure, not a success: exit 2 and the reason on stderr.
 unwritable_stdout() {  # unwritable_stdout NAME TARGET ARGS...: TARGET a file or 'closed'
