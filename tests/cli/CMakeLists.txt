@@ -19,3 +19,13 @@ set_tests_properties(cli.simulate_bounds PROPERTIES TIMEOUT 600)
 # signals during a run (never a mix of two runs' files, never a temporary left).
 add_test(NAME cli.files COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/files_test.sh $<TARGET_FILE:helicoseir>)
 set_tests_properties(cli.files PROPERTIES TIMEOUT 600)
+
+# The README's example outputs are those of the committed list (byte for byte, wall-clock times masked);
+# readme_outputs.sh says how to regenerate the list after a deliberate change. Release builds only: under
+# the sanitizers the same runs take minutes.
+if(NOT HELICOSEIR_SANITIZE)
+  add_test(NAME cli.readme_outputs_unchanged
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_outputs.sh $<TARGET_FILE:helicoseir>
+      ${CMAKE_CURRENT_BINARY_DIR}/readme_outputs ${CMAKE_CURRENT_SOURCE_DIR}/golden/readme_outputs.sha256)
+  set_tests_properties(cli.readme_outputs_unchanged PROPERTIES TIMEOUT 600)
+endif()

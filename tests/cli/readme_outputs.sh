@@ -2,10 +2,18 @@
 # The README's example commands run into OUTDIR, one folder per command, and a sha256 list of every text
 # output (CSV, JSON, Markdown, gnuplot scripts, SVG, stdout; wall-clock times masked) in OUTDIR/outputs.sha256. Run it with the
 # binaries before and after a change that should not change results: `diff` of the two lists must be empty.
-#   tests/cli/readme_outputs.sh BINARY OUTDIR
+#   tests/cli/readme_outputs.sh BINARY OUTDIR [EXPECTED]
+# With EXPECTED (a list as this script writes it), the run fails printing the diff when the lists differ:
+# the ctest cli.readme_outputs_unchanged compares with tests/cli/golden/readme_outputs.sha256, the list
+# made by the binary before the refactoring into src/report (a Release build, gnuplot installed: the SVGs
+# are hashed too). After a deliberate change of an output, regenerate the committed list and commit it
+# with the change, naming the changed files (the diff shows them) in the message:
+#   tests/cli/readme_outputs.sh build/src/cli/helicoseir /tmp/readme-outputs &&
+#     cp /tmp/readme-outputs/outputs.sha256 tests/cli/golden/readme_outputs.sha256
 set -u
 bin=$1
 out=$2
+expected=${3:-}
 data=$(cd "$(dirname "$0")/../../analysis/data" && pwd)/example-comparison.csv
 rm -rf "$out" && mkdir -p "$out"
 run() {  # run NAME ARGS...: stdout into NAME/stdout, exit code into NAME/exit
@@ -28,3 +36,8 @@ mask_times() { sed -E 's/(seconds": |real_time_factor": | in )[0-9.e+-]+/\1T/g' 
 (cd "$out" && find . -type f ! -name '*.png' ! -name '*.gif' ! -name outputs.sha256 | LC_ALL=C sort |
   while read -r f; do echo "$(mask_times "$f" | sha256sum | cut -c1-64)  $f"; done >outputs.sha256)
 echo "$(wc -l <"$out/outputs.sha256") files hashed into $out/outputs.sha256"
+[ -z "$expected" ] && exit 0
+diff -u "$expected" "$out/outputs.sha256" || {
+  echo "readme outputs changed (- expected, + now); the files are in $out; see the header to accept a deliberate change"
+  exit 1
+}
