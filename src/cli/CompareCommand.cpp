@@ -1,6 +1,7 @@
-#include "cli/CompareCommand.hpp"
-
+// `helicoseir compare --data FILE.csv`: the model against published or measured points (format in
+// compare/DataFile.hpp): residuals.csv and the diagram with the data overlaid (report/ComparisonReport.hpp).
 #include <iostream>
+#include <string>
 
 #include "cli/Commands.hpp"
 #include "common/AtomicFile.hpp"
@@ -8,6 +9,15 @@
 #include "report/ComparisonReport.hpp"
 
 namespace helicoseir::cli {
+
+namespace {
+
+struct CompareOptions {
+  std::string data;
+  std::string out = ".";
+  bool log_alpha = false;
+  bool quiet = false;
+};
 
 int run_compare(const CompareOptions& o) {
   const std::vector<compare::DataPoint> data = report::read_checked_data(o.data);
@@ -22,6 +32,8 @@ int run_compare(const CompareOptions& o) {
   std::cout << report::comparison_summary(c, o.data, o.out);
   return 0;
 }
+
+}  // namespace
 
 void register_compare(CLI::App& app, Action& action) {
   auto options = std::make_shared<CompareOptions>();

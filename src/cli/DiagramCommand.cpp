@@ -1,9 +1,12 @@
-#include "cli/DiagramCommand.hpp"
-
+// `helicoseir diagram`: the bifurcation diagram (vertical state, branch points, the branches of the
+// requested modes, labelled points) as CSV tables and figures (report/DiagramReport.hpp).
 #include <chrono>
 #include <iostream>
+#include <optional>
+#include <tuple>
 
 #include "cli/Commands.hpp"
+#include "cli/PhysicalInput.hpp"
 #include "cli/Validators.hpp"
 #include "common/AtomicFile.hpp"
 #include "common/Errors.hpp"
@@ -16,35 +19,38 @@ namespace helicoseir::cli {
 
 namespace {
 
-continuation::DiagramSettings settings_of(const DiagramOptions& o) {
-  const auto [first, last] = parse_mode_range(o.modes);
-  continuation::DiagramSettings settings;
-  settings.first_mode = first;
-  settings.last_mode = last;
-  settings.alpha_max = o.omega_max ? o.input.alpha_from_si("--omega-max", *o.omega_max) : o.alpha_max;
-  settings.labels = o.at;
-  settings.shooting.accuracy = o.accuracy;
-  for (const double omega : o.at_omega) settings.labels.push_back(o.input.alpha_from_si("--at-omega", omega));
-  return settings;
-}
+struct DiagramOptions {
+  continuation::DiagramSettings settings;  // --alpha-max, --at and --accuracy as given
+  std::string modes = "1-5";               // "N" or "N-M"
+  // SI forms of --alpha-max and --at in rad/s, converted with the scales of `input` (--length, --gravity).
+  std::optional<double> omega_max;
+  std::vector<double> at_omega;
+  PhysicalInput input;
+  bool log_alpha = false;
+  std::string out = ".";
+  bool quiet = false;
+};
 
-// validate() speaks of alpha; with rad/s input, also say how the alpha values were obtained.
-void validate_settings(const continuation::DiagramSettings& settings, const DiagramOptions& o) {
+// The settings asked for, validated. validate() speaks of alpha; with rad/s input, the message also says
+// how the alpha values were obtained.
+continuation::DiagramSettings validated_settings(const DiagramOptions& o) {
+  continuation::DiagramSettings s = o.settings;
+  std::tie(s.first_mode, s.last_mode) = parse_mode_range(o.modes);
+  if (o.omega_max) s.alpha_max = o.input.alpha_from_si("--omega-max", *o.omega_max);
+  for (const double omega : o.at_omega) s.labels.push_back(o.input.alpha_from_si("--at-omega", omega));
   try {
-    continuation::validate(settings);
+    continuation::validate(s);
   } catch (const InputError& e) {
     if (!o.omega_max && o.at_omega.empty()) throw;
     throw InputError(std::string(e.what()) + " (alpha = omega^2 l / g from the rad/s input, l = " +
                      format_number(o.input.scales.length) + " m, g = " + format_number(o.input.scales.gravity) +
                      " m/s^2)");
   }
+  return s;
 }
 
-}  // namespace
-
 int run_diagram(const DiagramOptions& o) {
-  const continuation::DiagramSettings settings = settings_of(o);
-  validate_settings(settings, o);
+  const continuation::DiagramSettings settings = validated_settings(o);
   ensure_writable_directory(o.out);
   OutputRun outputs(o.out);
   const Progress progress(o.quiet);
@@ -61,24 +67,26 @@ int run_diagram(const DiagramOptions& o) {
   return 0;
 }
 
+}  // namespace
+
 void register_diagram(CLI::App& app, Action& action) {
   auto options = std::make_shared<DiagramOptions>();
   auto* cmd = app.add_subcommand("diagram",
                                  "Bifurcation diagram: vertical state, branch points, branches of the given modes "
                                  "traced by pseudo-arclength continuation, labelled points; CSV tables and figures");
   cmd->add_option("--modes", options->modes, "modes to trace, N or N-M (default 1-5)")->check(mode_range(1, kMaxMode));
-  auto* alpha_max = cmd->add_option("--alpha-max", options->alpha_max,
+  auto* alpha_max = cmd->add_option("--alpha-max", options->settings.alpha_max,
                                     "end of every branch, dimensionless alpha = omega^2 l / g; above alpha_M of "
                                     "the last mode, at most 1e4 (default 200)")
                         ->transform(number_in(0.0, kMaxAlpha, "alpha_M of the last mode < alpha-max <= 1e4"));
   auto* omega_max = cmd->add_option("--omega-max", options->omega_max,
                                     "end of every branch as omega in rad/s (> 0), with --length, --gravity")
                         ->transform(kPositive);
-  cmd->add_option("--accuracy", options->accuracy,
+  cmd->add_option("--accuracy", options->settings.shooting.accuracy,
                   "relative accuracy a label's y_free must reach, else exit 3; it matters only within about 1e-5 "
                   "(relative) above alpha_n, where y_free inherits the rounding of alpha (default 1e-10)")
       ->transform(number_in(0.0, 1.0, "0 < accuracy <= 1"));
-  auto* at = cmd->add_option("--at", options->at,
+  auto* at = cmd->add_option("--at", options->settings.labels,
                              "labelled points (UZ): comma-separated alpha values, each in (alpha_N, alpha-max]")
                  ->delimiter(',')
                  ->transform(kPositive);

@@ -18,15 +18,13 @@ struct SolveOptions {
   bool json = false;
   std::string shape_file;
   int samples = 201;
-  double accuracy = shooting::ShootingOptions{}.accuracy;
+  shooting::ShootingOptions shooting;  // --accuracy
 };
 
 int run_solve(const SolveOptions& o) {
   const double alpha = o.input.resolved_alpha();
   if (!o.shape_file.empty()) ensure_writable_file(o.shape_file);
-  shooting::ShootingOptions shooting_options;
-  shooting_options.accuracy = o.accuracy;
-  const shooting::ShootingSolver solver(shooting_options);
+  const shooting::ShootingSolver solver(o.shooting);
   const shooting::Equilibrium e = solver.solve(alpha, o.mode, o.samples);
   if (!o.shape_file.empty()) {
     write_file_atomically(o.shape_file, [&](std::ostream& out) { report::write_shape_csv(out, e); });
@@ -49,7 +47,7 @@ void register_solve(CLI::App& app, Action& action) {
   cmd->add_option("--shape", options->shape_file, "write the shape as CSV: s,x,y (per l), phi (rad), tension (per mu g l)");
   cmd->add_option("--samples", options->samples, "shape points equally spaced in s, 2 to 100000")
       ->transform(integer_in(2, kMaxSamples));
-  cmd->add_option("--accuracy", options->accuracy,
+  cmd->add_option("--accuracy", options->shooting.accuracy,
                   "relative accuracy y_free must reach, else exit 3; it matters only within about 1e-5 (relative) "
                   "above alpha_n, where y_free inherits the rounding of alpha (default 1e-10)")
       ->transform(number_in(0.0, 1.0, "0 < accuracy <= 1"));

@@ -3,7 +3,6 @@
 #include <iostream>
 
 #include "cli/Commands.hpp"
-#include "cli/DiagramCommand.hpp"
 #include "cli/Validators.hpp"
 #include "common/AtomicFile.hpp"
 #include "common/Errors.hpp"

@@ -62,6 +62,8 @@ CLI::Validator decimal_where(Predicate valid, const std::string& kind, const std
       description);
 }
 
+// A double read by the decimal rule for which `valid(value)` holds; `range_text` is shown in the message and
+// in --help.
 template <class Predicate>
 CLI::Validator number_where(Predicate valid, const std::string& range_text) {
   return decimal_where<double>(valid, "a number", range_text, range_text);
@@ -79,17 +81,13 @@ inline std::optional<std::pair<long long, long long>> parse_integer_range(std::s
 
 }  // namespace detail
 
-// A finite number strictly greater than `bound`.
+// A finite number > bound, >= bound, or in the half-open interval (low, high].
 inline CLI::Validator number_above(double bound, const std::string& range_text) {
   return detail::number_where([bound](double v) { return v > bound; }, range_text);
 }
-
-// A finite number greater than or equal to `bound`.
 inline CLI::Validator number_at_least(double bound, const std::string& range_text) {
   return detail::number_where([bound](double v) { return v >= bound; }, range_text);
 }
-
-// A finite number in the half-open interval (low, high].
 inline CLI::Validator number_in(double low, double high, const std::string& range_text) {
   return detail::number_where([low, high](double v) { return v > low && v <= high; }, range_text);
 }
@@ -117,8 +115,7 @@ inline CLI::Validator mode_range(int low, int high) {
 
 inline const CLI::Validator kPositive = number_above(0.0, "> 0");
 
-// The modes of a --modes text that mode_range() accepted, "N" or "N-M" with 1 <= N <= M; InputError
-// otherwise.
+// The first and last mode of a --modes text that mode_range() accepted (InputError for any other text).
 inline std::pair<int, int> parse_mode_range(const std::string& text) {
   const auto range = detail::parse_integer_range(text);
   if (!range || range->first < 1 || range->second > std::numeric_limits<int>::max()) {
