@@ -122,13 +122,14 @@ std::string stability_section(const fs::path& out, const shooting::ShootingOptio
          "![unstable eigenvectors](stability/unstable_modes.png)\n\n";
 }
 
-std::string simulation_section(const fs::path& out) {
+std::string simulation_section(const fs::path& out, const shooting::ShootingOptions& options) {
   std::ostringstream md;
   md << "## Dynamics: the paper's Figs. 4 and 5\n\nDamped (gamma = 10 1/s) rotating-frame dynamics of the ANCF "
         "chain (E = 1e10 Pa) started at rest from the higher forms.\n\n";
   for (const PaperCase& c : kPaperCases) {
     const std::string folder = "simulation_mode" + std::to_string(c.mode);
-    const dynamics::ChainSimulationOptions run = paper_simulation(c, kSimulatedTime);
+    dynamics::ChainSimulationOptions run = paper_simulation(c, kSimulatedTime);
+    run.shooting = options;
     // The paper's runs are within every thinning limit: no notes to pass on.
     write_simulation_outputs(stage_folder(out, folder), run, dynamics::simulate_chain(run), {});
     md << "### Form " << c.mode << ", omega = " << c.omega << " rad/s\n\n[summary.json](" << folder
@@ -158,7 +159,8 @@ std::vector<ReproductionStage> reproduction_stages(const ReproductionSettings& s
       {"bifurcation diagram", [settings](const fs::path& out) { return diagram_section(out, settings.shooting); }},
       {"stability of every branch",
        [settings](const fs::path& out) { return stability_section(out, settings.stability_seed); }},
-      {"simulations of the paper's Figs. 4 and 5", simulation_section},
+      {"simulations of the paper's Figs. 4 and 5",
+       [settings](const fs::path& out) { return simulation_section(out, settings.shooting); }},
       {"comparison with data", [settings](const fs::path& out) { return comparison_section(out, settings); }},
   };
 }

@@ -14,8 +14,8 @@
 namespace helicoseir::report {
 
 struct ReproductionSettings {
-  shooting::ShootingOptions shooting;                                // the paper's shapes and the diagram
-  shooting::ShootingOptions stability_seed = ancf::seed_shooting_options();  // the ANCF statics' seeds
+  shooting::ShootingOptions shooting;  // the paper's shapes, the diagram and the simulations' start shapes
+  shooting::ShootingOptions stability_seed = ancf::seed_shooting_options();  // the stability sweep's seeds
   std::vector<compare::DataPoint> comparison_data;  // checked beforehand (read_checked_data, parse_checked_data)
   std::string comparison_name;                      // their file, as messages and report.md name it
 };
