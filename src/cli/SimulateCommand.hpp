@@ -4,18 +4,20 @@
 #include <string>
 
 #include "cli/PhysicalInput.hpp"
+#include "report/PaperCases.hpp"
 
 namespace helicoseir::cli {
 
+// The defaults are the paper's chain.
 struct SimulateOptions {
   PhysicalInput input;          // --alpha or --omega (rad/s), --length (m), --gravity (m/s^2)
   int mode = 2;                 // start form
   double time = 3.0;            // s
-  double damping = 10.0;        // gamma, 1/s
+  double damping = report::kPaperChain.damping;  // gamma, 1/s
   int elements = 32;
   double perturb = 0.0;         // fraction of l along the most unstable eigenvector; 0: the paper's start
-  double density = 0.0785;      // mu, kg/m (steel, A = 1e-5 m^2)
-  double ea = 1e5;              // N (E = 1e10 Pa, A = 1e-5 m^2)
+  double density = report::kPaperChain.density;  // mu, kg/m
+  double ea = report::kPaperChain.axial_stiffness;  // N
   double frame_interval = 0.05; // s between the overlaid positions of frames.png
   bool gif = true;              // animation.gif
   std::string out = "simulation";

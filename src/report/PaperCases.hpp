@@ -10,8 +10,8 @@ namespace helicoseir::report {
 struct PaperChain {
   double length = 1.0;
   double gravity = 9.81;
-  double density = 7850.0 * 1e-5;
-  double axial_stiffness = 1e10 * 1e-5;
+  double density = 0.0785;        // kg/m
+  double axial_stiffness = 1e5;   // N
   double damping = 10.0;  // 1/s
 
   PhysicalScales scales() const { return {.length = length, .gravity = gravity}; }
