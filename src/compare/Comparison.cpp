@@ -8,7 +8,7 @@
 #include "common/Errors.hpp"
 #include "common/Format.hpp"
 #include "common/Limits.hpp"
-#include "linear/BesselLinearization.hpp"
+#include "shooting/ContinuumReference.hpp"
 
 namespace helicoseir::compare {
 
@@ -53,6 +53,7 @@ std::string csv_field(const std::string& s) {
 }  // namespace
 
 continuation::DiagramSettings settings_for(const std::vector<DataPoint>& data, const std::string& name) {
+  const shooting::ContinuumReference continuum;
   continuation::DiagramSettings s;
   s.first_mode = 1;
   s.last_mode = 1;
@@ -60,8 +61,8 @@ continuation::DiagramSettings settings_for(const std::vector<DataPoint>& data, c
   for (const DataPoint& p : data) {
     s.last_mode = std::max(s.last_mode, p.mode);
     if (!p.alpha) continue;
-    const double critical = linear::critical_alpha(p.mode);
-    if (!(*p.alpha > critical)) {
+    if (!continuum.mode_exists(p.mode, *p.alpha)) {
+      const double critical = continuum.critical_alpha(p.mode);
       std::ostringstream msg;
       msg.precision(15);
       msg << name << " line " << p.line << ": mode " << p.mode << " does not exist at alpha = " << *p.alpha
@@ -72,7 +73,7 @@ continuation::DiagramSettings settings_for(const std::vector<DataPoint>& data, c
   }
   s.labels.assign(labels.begin(), labels.end());
   // Far enough beyond the last branch point that the highest mode's branch is drawn.
-  const double beyond_last = 1.25 * linear::critical_alpha(s.last_mode);
+  const double beyond_last = 1.25 * continuum.critical_alpha(s.last_mode);
   s.alpha_max = std::min(kMaxAlpha, std::max(beyond_last, labels.empty() ? 0.0 : *labels.rbegin()));
   return s;
 }

@@ -7,7 +7,7 @@
 #include "common/Format.hpp"
 #include "common/Limits.hpp"
 #include "continuation/HelicoseirProblems.hpp"
-#include "linear/BesselLinearization.hpp"
+#include "shooting/ContinuumReference.hpp"
 
 namespace helicoseir::continuation {
 
@@ -51,9 +51,10 @@ Options mode_options(const DiagramSettings& s, int mode) {
   o.ds = o.ds_max / 5;
   o.ds_min = 1e-9;
   o.lambda_max = ModeBranchProblem::parameter(s.alpha_max);
-  const double critical = linear::critical_alpha(mode);
+  const shooting::ContinuumReference continuum;
+  const double critical = continuum.critical_alpha(mode);
   for (const double a : s.labels) {
-    if (a > critical && !near_onset(a, critical)) o.labels.push_back(ModeBranchProblem::parameter(a));
+    if (continuum.mode_exists(mode, a) && !near_onset(a, critical)) o.labels.push_back(ModeBranchProblem::parameter(a));
   }
   return o;
 }
@@ -174,9 +175,10 @@ void DiagramBuilder::trace_mode(int mode, double alpha_n) {
                 "the continuation ended after " + std::to_string(b.points.size()) + " points");
   }
   // Labels near alpha_n (see kNearOnset), and any below the first traced point, which the tracer cannot see.
-  const double critical = linear::critical_alpha(mode);
+  const shooting::ContinuumReference continuum;
+  const double critical = continuum.critical_alpha(mode);
   for (const double a : settings_.labels) {
-    if (a > critical && (near_onset(a, critical) || ModeBranchProblem::parameter(a) <= b.points.front().lambda)) {
+    if (continuum.mode_exists(mode, a) && (near_onset(a, critical) || ModeBranchProblem::parameter(a) <= b.points.front().lambda)) {
       diagram_.special_points.push_back({SpecialType::Label, mode, solved_label(mode, a)});
     }
   }
@@ -211,15 +213,16 @@ void validate(const DiagramSettings& s) {
                      " are not a valid range: need 1 <= first <= last <= " + std::to_string(kMaxMode) +
                      " (the modes born below alpha = " + format_number(kMaxAlpha) + ")");
   }
-  const double needed = linear::critical_alpha(s.last_mode);
-  if (!(s.alpha_max > needed && s.alpha_max <= kMaxAlpha)) {
+  const shooting::ContinuumReference continuum;
+  const double needed = continuum.critical_alpha(s.last_mode);
+  if (!(continuum.mode_exists(s.last_mode, s.alpha_max) && s.alpha_max <= kMaxAlpha)) {
     throw InputError("alpha-max = " + format_number(s.alpha_max) + " is out of range: mode " +
                      std::to_string(s.last_mode) + " needs alpha-max in (alpha_" + std::to_string(s.last_mode) + " = " +
                      format_number(needed) + ", " + format_number(kMaxAlpha) + "]");
   }
-  const double lowest = linear::critical_alpha(s.first_mode);
+  const double lowest = continuum.critical_alpha(s.first_mode);
   for (const double a : s.labels) {
-    if (!(a > lowest && a <= s.alpha_max)) {
+    if (!(continuum.mode_exists(s.first_mode, a) && a <= s.alpha_max)) {
       throw InputError("labelled alpha " + format_number(a) + " is out of range: need alpha_" +
                        std::to_string(s.first_mode) + " = " + format_number(lowest) + " < alpha <= alpha-max = " +
                        format_number(s.alpha_max) + " (no requested mode exists below alpha_" +
