@@ -82,10 +82,7 @@ void register_diagram(CLI::App& app, Action& action) {
   auto* omega_max = cmd->add_option("--omega-max", options->omega_max,
                                     "end of every branch as omega in rad/s (> 0), with --length, --gravity")
                         ->transform(kPositive);
-  cmd->add_option("--accuracy", options->settings.shooting.accuracy,
-                  "relative accuracy a label's y_free must reach, else exit 3; it matters only within about 1e-5 "
-                  "(relative) above alpha_n, where y_free inherits the rounding of alpha (default 1e-10)")
-      ->transform(number_in(0.0, 1.0, "0 < accuracy <= 1"));
+  add_accuracy_option(cmd, options->settings.shooting.accuracy, "a label's y_free");
   auto* at = cmd->add_option("--at", options->settings.labels,
                              "labelled points (UZ): comma-separated alpha values, each in (alpha_N, alpha-max]")
                  ->delimiter(',')

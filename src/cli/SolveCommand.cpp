@@ -47,10 +47,7 @@ void register_solve(CLI::App& app, Action& action) {
   cmd->add_option("--shape", options->shape_file, "write the shape as CSV: s,x,y (per l), phi (rad), tension (per mu g l)");
   cmd->add_option("--samples", options->samples, "shape points equally spaced in s, 2 to 100000")
       ->transform(integer_in(2, kMaxSamples));
-  cmd->add_option("--accuracy", options->shooting.accuracy,
-                  "relative accuracy y_free must reach, else exit 3; it matters only within about 1e-5 (relative) "
-                  "above alpha_n, where y_free inherits the rounding of alpha (default 1e-10)")
-      ->transform(number_in(0.0, 1.0, "0 < accuracy <= 1"));
+  add_accuracy_option(cmd, options->shooting.accuracy, "y_free");
   cmd->callback([options, &action] { action = [options] { return run_solve(*options); }; });
 }
 

@@ -115,6 +115,13 @@ inline CLI::Validator mode_range(int low, int high) {
 
 inline const CLI::Validator kPositive = number_above(0.0, "> 0");
 
+// --accuracy: the relative accuracy that `what` (a y_free) must reach, else exit 3.
+inline void add_accuracy_option(CLI::App* command, double& accuracy, const std::string& what) {
+  command->add_option("--accuracy", accuracy, "relative accuracy " + what + " must reach, else exit 3; it matters "
+                      "only within about 1e-5 (relative) above alpha_n, where y_free inherits the rounding of alpha "
+                      "(default 1e-10)")->transform(number_in(0.0, 1.0, "0 < accuracy <= 1"));
+}
+
 // The first and last mode of a --modes text that mode_range() accepted (InputError for any other text).
 inline std::pair<int, int> parse_mode_range(const std::string& text) {
   const auto range = detail::parse_integer_range(text);

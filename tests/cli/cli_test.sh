@@ -230,7 +230,8 @@ check "diagram modes 7" 2 "mode 7 needs alpha-max" -- diagram --modes 7 --alpha-
 check "diagram modes 63" 2 "mode 63 needs alpha-max in \(alpha_63 = 9715.60854395304, 10000\]" -- diagram --modes 63 --alpha-max 5
 # A value arrives in the option as the very double its text names, not a neighbour: CLI11 reads the text
 # again after the validator. At alpha_n (printed to 17 digits by the refusal right above it) a label is
-# refused and one double above it is accepted (the run then stops at its unwritable --out). And across
+# refused and one double above it is accepted (the run then stops at its unwritable --out), for five modes
+# from 1 to 63 (alpha_n from 1.4 to 9716; all 63 take minutes on a loaded machine). And across
 # the whole range of doubles, --length reaches the library as given (echoed to 15 digits in a refusal).
 if command -v python3 >/dev/null; then
   for n in 1 2 10 30 63; do
