@@ -21,6 +21,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
+constexpr int kLastMode = 5;               // the diagram and the stability sweep show modes 1 to 5
 constexpr double kDiagramAlphaMax = 60.0;  // past alpha_5 = 55.73, so that all five modes appear
 constexpr double kSimulatedTime = 10.0;  // s: long enough for the damped runaway to settle on form 1
 
@@ -88,7 +89,7 @@ std::string paper_shapes_section(const fs::path& out, const shooting::ShootingOp
 std::string diagram_section(const fs::path& out, const shooting::ShootingOptions& options) {
   continuation::DiagramSettings settings;
   settings.first_mode = 1;
-  settings.last_mode = 5;
+  settings.last_mode = kLastMode;
   settings.alpha_max = kDiagramAlphaMax;
   for (const PaperCase& c : kPaperCases) settings.labels.push_back(c.alpha());
   settings.shooting = options;
@@ -104,7 +105,7 @@ std::string diagram_section(const fs::path& out, const shooting::ShootingOptions
 
 std::string stability_section(const fs::path& out, const shooting::ShootingOptions& seed) {
   ancf::SweepOptions sweep;
-  for (int m = 0; m <= 5; ++m) sweep.modes.push_back(m);
+  for (int m = 0; m <= kLastMode; ++m) sweep.modes.push_back(m);  // the vertical state and the branches
   sweep.alpha_max = kDiagramAlphaMax;
   sweep.analysis.elements = default_elements(kDiagramAlphaMax);
   sweep.analysis.shooting = seed;
