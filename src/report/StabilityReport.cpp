@@ -125,13 +125,13 @@ output::Figure eigenvalue_figure(const std::vector<ancf::BranchStability>& branc
 // displacement 0.15 l), as x (down) against y.
 output::DataFile unstable_shape_data(const ancf::EquilibriumStability& r, const ancf::AnalysisOptions& analysis,
                                      const std::string& name) {
-  const ancf::CableModel<2> model = ancf::make_model(r.alpha, analysis);
+  const auto model = ancf::make_model(r.alpha, analysis);  // the plane, as the sweep's analysis
   const int unstable = r.modal.unstable_count;
-  std::vector<std::vector<ancf::CableModel<2>::Point>> curves = {model.centerline(r.q, 4)};
+  std::vector<decltype(model.centerline(r.q, 4))> curves = {model.centerline(r.q, 4)};
   for (int k = 0; k < unstable; ++k) {
-    Eigen::VectorXd v = r.modal.eigenvectors.col(k);
-    double largest = 0.0;
-    for (int node = 1; node <= model.elements(); ++node) largest = std::max(largest, v.segment<2>(4 * node - 2).norm());
+    const Eigen::VectorXd v = r.modal.eigenvectors.col(k);
+    double largest = 0.0;  // positions are coordinates: the nodes of v are the nodal displacements
+    for (const auto& node : model.node_positions(v)) largest = std::max(largest, node.norm());
     curves.push_back(model.centerline(r.q + (0.15 / largest) * v, 4));
   }
   std::ostringstream out;
