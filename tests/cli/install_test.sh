@@ -15,10 +15,13 @@ cmake -S "$2" -B "$work/consumer" -DCMAKE_PREFIX_PATH="$work/prefix" -DCMAKE_BUI
 cmake --build "$work/consumer" >/dev/null
 "$work/consumer/paper_case"
 
+# What the program carries, without the debug information of a -g build (which names the sources for a
+# debugger, and which `cmake --install --strip` removes).
+objcopy --strip-debug "$work/prefix/bin/helicoseir" "$work/program"
 for tree in "$source_dir" "$build_dir"; do
-  if grep -aqF "$tree" "$work/prefix/bin/helicoseir"; then
+  if grep -aqF "$tree" "$work/program"; then
     echo "FAIL: the installed binary contains the path $tree:" >&2
-    strings "$work/prefix/bin/helicoseir" | grep -F "$tree" | head -5 >&2
+    strings "$work/program" | grep -F "$tree" | head -5 >&2
     exit 1
   fi
 done
