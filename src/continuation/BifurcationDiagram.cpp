@@ -8,6 +8,7 @@
 #include "common/Limits.hpp"
 #include "continuation/HelicoseirProblems.hpp"
 #include "shooting/ContinuumReference.hpp"
+#include "shooting/NormalForm.hpp"
 
 namespace helicoseir::continuation {
 
@@ -35,6 +36,15 @@ constexpr double kNearOnset = 1e-2;
 double seed_radius(double alpha_n) { return std::min(kSeedRadius, kSeedSlope / alpha_n); }
 
 bool near_onset(double alpha, double critical) { return alpha / critical - 1.0 < kNearOnset; }
+
+}  // namespace
+
+double onset_alpha(int mode, double alpha_n, double y_free) {
+  const double amplitude = y_free / shooting::leading_pitchfork_coefficients(mode).onset_coefficient;
+  return alpha_n + amplitude * amplitude;
+}
+
+namespace {
 
 Options vertical_options(const DiagramSettings& s) {
   Options o;
@@ -147,9 +157,9 @@ shooting::Equilibrium DiagramBuilder::solved_label(int mode, double alpha) const
 void DiagramBuilder::trace_mode(int mode, double alpha_n) {
   const ModeBranchProblem problem(solver_, mode);
   // Branch switching: the branch leaves the vertical state along (alpha, tau0) = (0, 1), so the first
-  // point is sought on the line y = seed radius, seeded by the linear mode of that free-end radius.
+  // point is sought on the line y = seed radius, at the alpha the normal form gives for it.
   const Eigen::VectorXd seed = Eigen::VectorXd::Constant(1, seed_radius(alpha_n));
-  const double p_n = ModeBranchProblem::parameter(alpha_n);
+  const double p_start = ModeBranchProblem::parameter(onset_alpha(mode, alpha_n, seed(0)));
   DiagramBranch branch{mode, {{vertical(alpha_n), 0.0, 0}}};
   branch.points.front().equilibrium.mode = mode;
   const auto observe = [&](const Point& p) {
@@ -165,7 +175,7 @@ void DiagramBuilder::trace_mode(int mode, double alpha_n) {
   };
   const Branch b = [&] {
     try {
-      return trace(problem, seed, p_n, Eigen::Vector2d(1.0, 0.0), mode_options(settings_, mode), observe);
+      return trace(problem, seed, p_start, Eigen::Vector2d(1.0, 0.0), mode_options(settings_, mode), observe);
     } catch (const ConvergenceError& e) {
       untraceable(mode, alpha_n, branch.points.back().equilibrium.alpha, settings_, e.what());
     }

@@ -54,6 +54,11 @@ struct BifurcationDiagram {
 
 using DiagramProgress = std::function<void(const std::string&)>;
 
+// Where mode n's branch, born at alpha_n (as detected on the vertical state), reaches the free-end radius
+// y_free by the normal form: alpha_n + (y_free / c_n)^2, off the branch by d_n-terms of O(y_free^4 / c_n^4)
+// (shooting/NormalForm.hpp). The start of the branch switching.
+double onset_alpha(int mode, double alpha_n, double y_free);
+
 // Throws InputError for invalid settings, ConvergenceError (with a diagnosis and the options that reach
 // what can be reached) when a branch cannot be traced, a branch point is missed, or a labelled point
 // cannot be given to the shooting solver's accuracy bound (it is named).

@@ -288,6 +288,7 @@ Branch Tracer::run(const Eigen::VectorXd& u0, double lambda0, const Eigen::Vecto
     throw ConvergenceError(msg.str());
   }
   branch.points.push_back(*start.point);
+  branch.points.back().newton_iterations = start.iterations;
   if (observer) observer(branch.points.back());
   double ds = std::clamp(std::abs(options_.ds), options_.ds_min, options_.ds_max);
   int special = 0;

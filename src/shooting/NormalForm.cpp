@@ -40,7 +40,7 @@ double quartic_moment(double alpha) {
 
 }  // namespace
 
-PitchforkCoefficients pitchfork_coefficients(int n) {
+PitchforkCoefficients leading_pitchfork_coefficients(int n) {
   const double j = linear::bessel_zero_j0(n);
   const double alpha = linear::critical_alpha(n);
   const double j1 = gsl_sf_bessel_J1(j);
@@ -49,6 +49,14 @@ PitchforkCoefficients pitchfork_coefficients(int n) {
   c.nonlinear_part = 0.5 * alpha * quartic_moment(alpha) / (2.0 * j1 / j);
   c.a2 = c.nonlinear_part * std::sqrt(alpha) / j1;
   c.onset_coefficient = 1.0 / (alpha * std::sqrt(c.a2));
+  return c;
+}
+
+PitchforkCoefficients pitchfork_coefficients(int n) {
+  PitchforkCoefficients c = leading_pitchfork_coefficients(n);
+  const double j = linear::bessel_zero_j0(n);
+  const double alpha = linear::critical_alpha(n);
+  const double j1 = gsl_sf_bessel_J1(j);
   // Second order: J0(2 sqrt(alpha)) + s H(s, alpha) = 0 with s = tau_free^2 = s1 delta + s2 delta^2,
   // delta = alpha - alpha_n; J0 contributes -J1 j delta / (2 alpha_n) + J1 j delta^2 / (4 alpha_n^2).
   constexpr double kTolerance = 1e-13;

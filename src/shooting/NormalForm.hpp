@@ -18,5 +18,7 @@ struct PitchforkCoefficients {
 
 // Throws InputError for n < 1, ConvergenceError when the quadrature does not reach its tolerance.
 PitchforkCoefficients pitchfork_coefficients(int n);
+// H0, a2 and c_n only (one quadrature, no second-order terms): what branch switching needs.
+PitchforkCoefficients leading_pitchfork_coefficients(int n);
 
 }  // namespace helicoseir::shooting

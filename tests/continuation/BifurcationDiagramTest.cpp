@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <optional>
 #include <string>
 
@@ -13,6 +14,7 @@
 #include "continuation/BifurcationDiagram.hpp"
 #include "continuation/HelicoseirProblems.hpp"
 #include "linear/BesselLinearization.hpp"
+#include "shooting/NormalForm.hpp"
 
 namespace helicoseir::continuation {
 namespace {
@@ -251,6 +253,36 @@ TEST(BifurcationDiagram, InvalidSettingsAreInputErrors) {
   fails([](DiagramSettings& s) { s.labels = {1.0}; });  // below alpha_1: no mode exists there
   DiagramSettings ok;
   EXPECT_NO_THROW(validate(ok));
+}
+
+// Branch switching starts from the normal form: the first point of each mode's branch (free-end radius
+// y, the switching seed) lies at alpha_n + (y / c_n)^2 up to the law's next term, 2 |d_n| (alpha - alpha_n)^2,
+// and Newton needs fewer iterations there than from alpha_n itself (the start before the normal form).
+TEST(BifurcationDiagram, BranchSwitchingStartsFromTheNormalForm) {
+  const shooting::ShootingSolver solver;
+  int from_law = 0, from_branch_point = 0;
+  for (int mode = 1; mode <= 5; ++mode) {
+    const DiagramBranch& branch = paper_diagram().branches[mode];
+    const double alpha_n = branch.points[0].equilibrium.alpha;
+    const DiagramBranchPoint& first = branch.points[1];
+    const double y = first.equilibrium.y_free;
+    const double distance = first.equilibrium.alpha - alpha_n;
+    const double d_n = shooting::pitchfork_coefficients(mode).onset_correction;
+    EXPECT_LT(std::abs(first.equilibrium.alpha - onset_alpha(mode, alpha_n, y)),
+              4.0 * std::abs(d_n) * distance * distance + 1e-13 * alpha_n) << "mode " << mode;
+    from_law += first.newton_iterations;
+    // The same first point from alpha_n, as the diagram started before.
+    const ModeBranchProblem problem(solver, mode);
+    Options o;
+    o.max_points = 1;
+    int iterations = -1;
+    trace(problem, Eigen::VectorXd::Constant(1, y), ModeBranchProblem::parameter(alpha_n), Eigen::Vector2d(1.0, 0.0), o,
+          [&](const Point& p) { if (iterations < 0) iterations = p.newton_iterations; });
+    from_branch_point += iterations;
+  }
+  EXPECT_LT(from_law, from_branch_point);
+  std::cout << "Newton iterations of the first points, modes 1-5: " << from_law << " from the normal form, "
+            << from_branch_point << " from alpha_n\n";
 }
 
 }  // namespace

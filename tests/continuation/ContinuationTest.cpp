@@ -164,10 +164,12 @@ TEST(Continuation, CubicPredictorNeedsFewerNewtonIterationsThanTheTangent) {
   ASSERT_EQ(b.points.size(), 12u);
   EXPECT_EQ(b.points[1].newton_iterations, 4);
   for (std::size_t i = 2; i < b.points.size(); ++i) EXPECT_LE(b.points[i].newton_iterations, 3) << i;
-  // Every evaluation belongs to a Newton iteration: none is spent re-evaluating the accepted point.
+  // Every evaluation belongs to a Newton iteration, the start's included (one: it is on the circle): none is
+  // spent re-evaluating the accepted point.
+  EXPECT_EQ(b.points[0].newton_iterations, 1);
   int iterations = 0;
   for (const Point& p : b.points) iterations += p.newton_iterations;
-  EXPECT_EQ(circle.evaluations, iterations + 1);  // + 1: the start, corrected with zero iterations counted
+  EXPECT_EQ(circle.evaluations, iterations);
   // An accepted point is within the Newton tolerance 1e-13 of the curve: |F| <= |grad F| 1e-13 = 2e-13.
   for (const Point& p : b.points) EXPECT_LT(std::abs(p.u(0) * p.u(0) + p.lambda * p.lambda - 1.0), 3e-13);
 }
