@@ -25,7 +25,7 @@ run() {  # run NAME ARGS...: stdout into NAME/stdout, exit code into NAME/exit
 run critical critical --modes 5 --json
 run solve solve --omega 12 --mode 2 --json --shape shape.csv
 run diagram diagram --modes 1-5 --alpha-max 200 --at 2,5,10,14.7,20,40.8 --out . --quiet
-run stability-point stability --alpha 14.7 --mode 2 --json
+run stability-point stability --omega 12 --mode 2 --json
 run stability-sweep stability --modes 1-3 --alpha-max 30 --points 8 --out . --quiet
 run simulate simulate --omega 12 --mode 2 --time 0.5 --out . --quiet
 mkdir -p "$out/compare" && cp "$data" "$out/compare/"  # a relative path: no machine path in the outputs
