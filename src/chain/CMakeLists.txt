@@ -1,1 +1,1 @@
-helicoseir_add_stage(chain SOURCES ChainProperties.cpp DEPENDS common)
+helicoseir_add_stage(chain SOURCES ChainProperties.cpp PaperCases.hpp DEPENDS common)

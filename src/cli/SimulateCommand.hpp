@@ -4,7 +4,7 @@
 #include <string>
 
 #include "cli/PhysicalInput.hpp"
-#include "report/PaperCases.hpp"
+#include "chain/PaperCases.hpp"
 
 namespace helicoseir::cli {
 
@@ -13,11 +13,11 @@ struct SimulateOptions {
   PhysicalInput input;          // --alpha or --omega (rad/s), --length (m), --gravity (m/s^2)
   int mode = 2;                 // start form
   double time = 3.0;            // s
-  double damping = report::kPaperChain.damping;  // gamma, 1/s
+  double damping = chain::kPaperChain.damping;  // gamma, 1/s
   int elements = 32;
   double perturb = 0.0;         // fraction of l along the most unstable eigenvector; 0: the paper's start
-  double density = report::kPaperChain.density;  // mu, kg/m
-  double ea = report::kPaperChain.axial_stiffness;  // N
+  double density = chain::kPaperChain.density;  // mu, kg/m
+  double ea = chain::kPaperChain.axial_stiffness;  // N
   double frame_interval = 0.05; // s between the overlaid positions of frames.png
   bool gif = true;              // animation.gif
   std::string out = "simulation";

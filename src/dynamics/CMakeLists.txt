@@ -1,4 +1,4 @@
 helicoseir_add_stage(dynamics
   SOURCES MechanicalSystem.cpp GeneralizedAlpha.cpp Integrator.cpp RotatingChain.cpp Simulation.cpp
-  DEPENDS common shooting ancf
+  DEPENDS common chain shooting ancf
   LIBRARIES Eigen3::Eigen)

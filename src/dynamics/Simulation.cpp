@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "ancf/ModalStability.hpp"
+#include "chain/PaperCases.hpp"
 #include "ancf/StaticSolver.hpp"
 #include "common/Errors.hpp"
 #include "common/Format.hpp"
@@ -134,22 +135,18 @@ std::size_t thinning_stride(std::size_t count, double wanted, std::size_t limit)
 
 std::size_t thinned_count(std::size_t count, std::size_t stride) { return count == 0 ? 0 : (count - 1) / stride + 1; }
 
-chain::ChainProperties paper_chain(double omega) {
-  constexpr double kYoungModulus = 1e10, kSteelDensity = 7850.0, kArea = 1e-5;
-  return {.length = 1.0, .density = kSteelDensity * kArea, .axial_stiffness = kYoungModulus * kArea,
-          .bending_stiffness = 0.0, .gravity = 9.81, .omega = omega};
-}
-
 ChainSimulationOptions paper_case(int mode) {
-  if (mode != 2 && mode != 3) {
-    std::ostringstream m;
-    m << "paper case mode = " << mode << " does not exist: the paper simulates forms 2 and 3";
-    throw InputError(m.str());
+  for (const chain::PaperCase& c : chain::kPaperCases) {
+    if (c.mode != mode) continue;
+    ChainSimulationOptions o;
+    o.cable = chain::kPaperChain.properties(c.omega);
+    o.mode = mode;
+    o.damping = chain::kPaperChain.damping;
+    return o;
   }
-  ChainSimulationOptions o;
-  o.cable = paper_chain(mode == 2 ? 12.0 : 20.0);
-  o.mode = mode;
-  return o;
+  std::ostringstream m;
+  m << "paper case mode = " << mode << " does not exist: the paper simulates forms 2 and 3";
+  throw InputError(m.str());
 }
 
 Vector shooting_shape(const SimulatedModel& model, int mode, const shooting::ShootingOptions& options) {

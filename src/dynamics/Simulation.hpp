@@ -99,11 +99,8 @@ struct ChainSimulation {
   std::shared_ptr<const SimulatedModel> model;
 };
 
-// The paper's chain (section 4): l = 1 m, g = 9.81 m/s^2, E = 1e10 Pa, gamma = 10 1/s. The paper leaves
-// density and cross-section open; we take steel, rho = 7850 kg/m^3, and A = 1e-5 m^2, so mu = 0.0785 kg/m,
-// EA = 1e5 N and EA / (mu g l) = E / (rho g l) = 1.30e5 (independent of A). Form 2 turns at omega = 12 rad/s
-// (alpha = 14.7), form 3 at omega = 20 rad/s (alpha = 40.8); other forms at the given omega.
-chain::ChainProperties paper_chain(double omega);
+// The paper's experiment for form `mode` (2 or 3): its chain turning at its omega (chain/PaperCases.hpp),
+// the paper's damping, the other options at their defaults. InputError for any other form.
 ChainSimulationOptions paper_case(int mode);
 
 // Called after every kProgressSteps accepted steps with the time reached and the steps so far.

@@ -1,4 +1,4 @@
-helicoseir_add_stage(report SOURCES PaperCases.hpp
+helicoseir_add_stage(report SOURCES
   DiagramReport.cpp ComparisonReport.cpp Json.cpp
   StabilityReport.cpp SimulationReport.cpp Reproduction.cpp
-  DEPENDS common linear shooting continuation ancf dynamics compare output LIBRARIES nlohmann_json::nlohmann_json)
+  DEPENDS common chain linear shooting continuation ancf dynamics compare output LIBRARIES nlohmann_json::nlohmann_json)

@@ -12,7 +12,7 @@
 #include "report/ComparisonReport.hpp"
 #include "report/DiagramReport.hpp"
 #include "report/Json.hpp"
-#include "report/PaperCases.hpp"
+#include "chain/PaperCases.hpp"
 #include "report/SimulationReport.hpp"
 #include "report/StabilityReport.hpp"
 
@@ -33,7 +33,7 @@ fs::path stage_folder(const fs::path& out, const std::string& name) {
 }
 
 std::string critical_section(const fs::path& out) {
-  const PhysicalScales scales = kPaperChain.scales();
+  const PhysicalScales scales = chain::kPaperChain.scales();
   std::ostringstream csv, md;
   csv << "mode,j0,alpha,omega_rad_s\n";
   md << "## Critical values\n\nBranch points of the vertical state, `alpha_n = j0n^2/4`, and the hanging chain's "
@@ -48,7 +48,7 @@ std::string critical_section(const fs::path& out) {
   return md.str() + "\n";
 }
 
-std::string case_name(const PaperCase& c) {
+std::string case_name(const chain::PaperCase& c) {
   std::ostringstream name;
   name << "shape_alpha" << c.alpha() << "_mode" << c.mode;
   return name.str();
@@ -67,7 +67,7 @@ std::string paper_shapes_section(const fs::path& out, const shooting::ShootingOp
           "set yrange [1.05:-0.05]\nset xrange [-0.6:0.6]\nset size ratio -1\nset key bottom right\n"
           "set arrow from 0,-0.05 to 0,1.05 nohead dt 3 lc rgb '#888888'\nplot ";
   bool first = true;
-  for (const PaperCase& c : kPaperCases) {
+  for (const chain::PaperCase& c : chain::kPaperCases) {
     const shooting::Equilibrium e = solver.solve(c.alpha(), c.mode);
     std::ostringstream data;
     write_shape_csv(data, e);
@@ -91,7 +91,7 @@ std::string diagram_section(const fs::path& out, const shooting::ShootingOptions
   settings.first_mode = 1;
   settings.last_mode = kLastMode;
   settings.alpha_max = kDiagramAlphaMax;
-  for (const PaperCase& c : kPaperCases) settings.labels.push_back(c.alpha());
+  for (const chain::PaperCase& c : chain::kPaperCases) settings.labels.push_back(c.alpha());
   settings.shooting = options;
   continuation::validate(settings);
   write_diagram(stage_folder(out, "diagram"), continuation::compute_diagram(settings),
@@ -113,7 +113,7 @@ std::string stability_section(const fs::path& out, const shooting::ShootingOptio
   sweep.validate();
   const fs::path dir = stage_folder(out, "stability");
   const auto branches = ancf::sweep_stability(sweep);
-  write_stability_outputs(dir, branches, {.scales = kPaperChain.scales(), .analysis = sweep.analysis});
+  write_stability_outputs(dir, branches, {.scales = chain::kPaperChain.scales(), .analysis = sweep.analysis});
   const std::string failed = failure_summary(branches, dir.string());
   if (!failed.empty()) throw ConvergenceError(failed);
   return "## Modal stability (ANCF, 64 elements)\n\nEvery branch to alpha = 60 (as the diagram) and the paper's cases: number of "
@@ -127,7 +127,7 @@ std::string simulation_section(const fs::path& out, const shooting::ShootingOpti
   std::ostringstream md;
   md << "## Dynamics: the paper's Figs. 4 and 5\n\nDamped (gamma = 10 1/s) rotating-frame dynamics of the ANCF "
         "chain (E = 1e10 Pa) started at rest from the higher forms.\n\n";
-  for (const PaperCase& c : kPaperCases) {
+  for (const chain::PaperCase& c : chain::kPaperCases) {
     const std::string folder = "simulation_mode" + std::to_string(c.mode);
     dynamics::ChainSimulationOptions run = paper_simulation(c, kSimulatedTime);
     run.shooting = options;

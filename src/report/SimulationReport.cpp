@@ -105,16 +105,8 @@ output::Figure animation_figure(const std::string& data, std::size_t frames, dou
 
 }  // namespace
 
-dynamics::ChainSimulationOptions paper_simulation(const PaperCase& c, double duration) {
-  dynamics::ChainSimulationOptions o;
-  o.cable.length = kPaperChain.length;
-  o.cable.density = kPaperChain.density;
-  o.cable.axial_stiffness = kPaperChain.axial_stiffness;
-  o.cable.bending_stiffness = 0.0;
-  o.cable.gravity = kPaperChain.gravity;
-  o.cable.omega = c.omega;
-  o.mode = c.mode;
-  o.damping = kPaperChain.damping;
+dynamics::ChainSimulationOptions paper_simulation(const chain::PaperCase& c, double duration) {
+  dynamics::ChainSimulationOptions o = dynamics::paper_case(c.mode);
   o.duration = duration;
   return o;
 }

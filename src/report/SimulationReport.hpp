@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "dynamics/Simulation.hpp"
-#include "report/PaperCases.hpp"
+#include "chain/PaperCases.hpp"
 
 namespace helicoseir::report {
 
@@ -19,7 +19,7 @@ struct SimulationReportSettings {
 };
 
 // The paper's case `c` (its chain at rest in form c.mode, damped by the paper's gamma) over `duration` s.
-dynamics::ChainSimulationOptions paper_simulation(const PaperCase& c, double duration);
+dynamics::ChainSimulationOptions paper_simulation(const chain::PaperCase& c, double duration);
 
 nlohmann::ordered_json simulation_summary(const dynamics::ChainSimulationOptions& run,
                                           const dynamics::ChainSimulation& result);

@@ -147,7 +147,7 @@ output::DataFile unstable_shape_data(const ancf::EquilibriumStability& r, const 
   return {name, out.str()};
 }
 
-std::string case_file(const PaperCase& c) {
+std::string case_file(const chain::PaperCase& c) {
   std::ostringstream s;
   s << "unstable_modes_alpha" << c.alpha() << "_mode" << c.mode << ".csv";
   return s.str();
@@ -257,7 +257,7 @@ std::string stability_csv(const std::vector<ancf::BranchStability>& branches, co
 
 std::vector<PaperCaseStability> analyze_paper_cases(const ancf::AnalysisOptions& analysis) {
   std::vector<PaperCaseStability> cases;
-  for (const PaperCase& c : kPaperCases) cases.push_back({c, ancf::analyze_mode(c.alpha(), c.mode, analysis)});
+  for (const chain::PaperCase& c : chain::kPaperCases) cases.push_back({c, ancf::analyze_mode(c.alpha(), c.mode, analysis)});
   return cases;
 }
 

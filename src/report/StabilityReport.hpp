@@ -9,7 +9,7 @@
 
 #include "ancf/StabilitySweep.hpp"
 #include "common/Scales.hpp"
-#include "report/PaperCases.hpp"
+#include "chain/PaperCases.hpp"
 
 namespace helicoseir::report {
 
@@ -32,7 +32,7 @@ nlohmann::ordered_json point_json(const ancf::EquilibriumStability& point, const
 std::string stability_csv(const std::vector<ancf::BranchStability>& branches, const StabilityReportSettings& settings);
 
 struct PaperCaseStability {
-  PaperCase paper;
+  chain::PaperCase paper;
   ancf::EquilibriumStability result;
 };
 std::vector<PaperCaseStability> analyze_paper_cases(const ancf::AnalysisOptions& analysis);

@@ -9,6 +9,7 @@
 #include "ancf/StaticSolver.hpp"
 #include "dynamics/GeneralizedAlpha.hpp"
 #include "dynamics/RotatingChain.hpp"
+#include "chain/PaperCases.hpp"
 #include "dynamics/Simulation.hpp"
 
 namespace helicoseir::dynamics {
@@ -34,14 +35,14 @@ TEST(GrowthRate, FitRecoversAnExponentialAndPredictionSolvesTheCharacteristicEqu
 }
 
 TEST(RotatingChain, ShapeModeCountsTheFormsOfTheStatics) {
-  const ancf::CableModel<2> model(paper_chain(20.0), kElements);
+  const ancf::CableModel<2> model(chain::kPaperChain.properties(20.0), kElements);
   for (int mode : {1, 2, 3}) EXPECT_EQ(shape_mode(model, discrete_equilibrium(model, mode)), mode);
 }
 
 TEST(RotatingChain, UndampedEnergyIsConserved) {
   // A softer chain (EA / (mu g l) = 1.3e3) so that the trapezoidal limit rho = 1, which keeps every axial
   // vibration, can resolve them in a short test; conservation does not depend on EA.
-  chain::ChainProperties p = paper_chain(12.0);
+  chain::ChainProperties p = chain::kPaperChain.properties(12.0);
   p.axial_stiffness *= 1e-2;
   const ancf::CableModel<2> model(p, 10);
   const RotatingChain system(model, 0.0);
@@ -63,7 +64,7 @@ TEST(RotatingChain, UndampedEnergyIsConserved) {
 }
 
 TEST(RotatingChain, StaysAtTheFirstFormEquilibrium) {
-  const ancf::CableModel<2> model(paper_chain(12.0), kElements);
+  const ancf::CableModel<2> model(chain::kPaperChain.properties(12.0), kElements);
   const RotatingChain system(model, 10.0);
   const Vector q_eq = discrete_equilibrium(model, 1);
   GeneralizedAlpha stepper(system, {.rho_infinity = 0.3, .newton_tolerance = 1e-10});

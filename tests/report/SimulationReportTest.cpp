@@ -54,7 +54,7 @@ TEST(Thin, TheLimitThinsFurtherAndSaysSo) {
 }
 
 TEST(SimulationSummary, DescribesTheRunAsItWasAsked) {
-  const dynamics::ChainSimulationOptions run = paper_simulation(kPaperCases[0], 3.0);
+  const dynamics::ChainSimulationOptions run = paper_simulation(chain::kPaperCases[0], 3.0);
   const auto j = simulation_summary(run, run_of(301, 1));
   EXPECT_EQ(j["start_mode"], 2);
   EXPECT_EQ(j["elements"], run.elements);
@@ -65,11 +65,11 @@ TEST(SimulationSummary, DescribesTheRunAsItWasAsked) {
 }
 
 TEST(PaperSimulation, TheChainAndTheCaseOfThePaper) {
-  const dynamics::ChainSimulationOptions run = paper_simulation(kPaperCases[1], 10.0);
+  const dynamics::ChainSimulationOptions run = paper_simulation(chain::kPaperCases[1], 10.0);
   EXPECT_EQ(run.mode, 3);
   EXPECT_DOUBLE_EQ(run.cable.omega, 20.0);
   EXPECT_DOUBLE_EQ(run.cable.alpha(), 400.0 / 9.81);
-  EXPECT_DOUBLE_EQ(run.cable.density, kPaperChain.density);
+  EXPECT_DOUBLE_EQ(run.cable.density, chain::kPaperChain.density);
   EXPECT_DOUBLE_EQ(run.damping, 10.0);
   EXPECT_DOUBLE_EQ(run.duration, 10.0);
 }

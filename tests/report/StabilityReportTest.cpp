@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "report/PaperCases.hpp"
+#include "chain/PaperCases.hpp"
 
 namespace helicoseir::report {
 namespace {
@@ -111,18 +111,18 @@ TEST(PointJson, SiValuesFollowTheScales) {
 }
 
 TEST(PaperCases, TheChainOfSectionFour) {
-  EXPECT_DOUBLE_EQ(kPaperChain.density, 0.0785);
-  EXPECT_DOUBLE_EQ(kPaperChain.axial_stiffness, 1e5);
-  EXPECT_NEAR(kPaperChain.axial_stiffness / (kPaperChain.density * kPaperChain.gravity * kPaperChain.length),
+  EXPECT_DOUBLE_EQ(chain::kPaperChain.density, 0.0785);
+  EXPECT_DOUBLE_EQ(chain::kPaperChain.axial_stiffness, 1e5);
+  EXPECT_NEAR(chain::kPaperChain.axial_stiffness / (chain::kPaperChain.density * chain::kPaperChain.gravity * chain::kPaperChain.length),
               1.3e5, 0.01e5);
-  EXPECT_EQ(kPaperCases[0].mode, 2);
-  EXPECT_EQ(kPaperCases[1].mode, 3);
+  EXPECT_EQ(chain::kPaperCases[0].mode, 2);
+  EXPECT_EQ(chain::kPaperCases[1].mode, 3);
 }
 
 TEST(PaperCases, AlphaFollowsFromOmega) {
-  EXPECT_DOUBLE_EQ(kPaperCases[0].alpha(), 12.0 * 12.0 / 9.81);  // 14.6789
-  EXPECT_DOUBLE_EQ(kPaperCases[1].alpha(), 20.0 * 20.0 / 9.81);  // 40.7747
-  for (const PaperCase& c : kPaperCases) EXPECT_DOUBLE_EQ(kPaperChain.scales().omega_from_alpha(c.alpha()), c.omega);
+  EXPECT_DOUBLE_EQ(chain::kPaperCases[0].alpha(), 12.0 * 12.0 / 9.81);  // 14.6789
+  EXPECT_DOUBLE_EQ(chain::kPaperCases[1].alpha(), 20.0 * 20.0 / 9.81);  // 40.7747
+  for (const chain::PaperCase& c : chain::kPaperCases) EXPECT_DOUBLE_EQ(chain::kPaperChain.scales().omega_from_alpha(c.alpha()), c.omega);
 }
 
 }  // namespace

@@ -1,9 +1,10 @@
 #pragma once
 // The paper's chain and its two simulated cases (Yoo, Dmitrochenko and Pogorelov, section 4), in one place
-// for stability, simulate and reproduce. The paper states the rotation rate in rad/s.
+// for the stability sweep, the simulation and the reproduction. The paper states the rotation rate in rad/s.
+#include "chain/ChainProperties.hpp"
 #include "common/Scales.hpp"
 
-namespace helicoseir::report {
+namespace helicoseir::chain {
 
 // l = 1 m, g = 9.81 m/s^2, E = 1e10 Pa, gamma = 10 1/s. The paper leaves density and cross-section open; we
 // take steel, rho = 7850 kg/m^3, and A = 1e-5 m^2: mu = 0.0785 kg/m, EA = 1e5 N, EA / (mu g l) = 1.30e5.
@@ -15,6 +16,16 @@ struct PaperChain {
   double damping = 10.0;  // 1/s
 
   PhysicalScales scales() const { return {.length = length, .gravity = gravity}; }
+  // The chain turning at omega (rad/s), in SI.
+  ChainProperties properties(double omega) const {
+    ChainProperties p;
+    p.length = length;
+    p.density = density;
+    p.axial_stiffness = axial_stiffness;
+    p.gravity = gravity;
+    p.omega = omega;
+    return p;
+  }
 };
 inline constexpr PaperChain kPaperChain;
 
@@ -27,4 +38,4 @@ struct PaperCase {
 // Form 2 at omega = 12 rad/s (alpha = 14.6789), form 3 at omega = 20 rad/s (alpha = 40.7747).
 inline constexpr PaperCase kPaperCases[] = {{2, 12.0}, {3, 20.0}};
 
-}  // namespace helicoseir::report
+}  // namespace helicoseir::chain
