@@ -1,0 +1,1 @@
+helicoseir_add_test(test_gyroscopic GyroscopicSpectrumTest.cpp)

@@ -1,0 +1,245 @@
+// The gyroscopic spectrum of the chain in space (issue 12): the vertical state's rotating-frame
+// frequencies, the stiffness counts of the modes, Kelvin-Tait-Chetaev with and without the Coriolis force,
+// the planar spectrum inside the in-plane block, and the projection against the full problem.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cmath>
+#include <complex>
+#include <vector>
+
+#include <Eigen/Eigenvalues>
+
+#include "ancf/EquilibriumStability.hpp"
+#include "gyroscopic/GyroscopicSpectrum.hpp"
+#include "linear/BesselLinearization.hpp"
+#include "shooting/ContinuumReference.hpp"
+#include "shooting/ShootingSolver.hpp"
+
+namespace helicoseir::gyroscopic {
+namespace {
+
+using Complex = std::complex<double>;
+
+struct State {
+  ancf::CableModel<3> model;
+  Eigen::VectorXd q;
+};
+
+State branch_state(double alpha, int mode, int elements, double axial_stiffness = 1e6) {
+  ancf::AnalysisOptions options;
+  options.elements = elements;
+  options.axial_stiffness = axial_stiffness;
+  const shooting::Equilibrium e = shooting::ShootingSolver().solve(alpha, mode);
+  ancf::CableModel<3> model = ancf::make_model<3>(e.alpha, options);
+  Eigen::VectorXd q = ancf::analyze_equilibrium(model, e, options).q;
+  return {std::move(model), std::move(q)};
+}
+
+State vertical_state(double alpha, int elements) {
+  ancf::AnalysisOptions options;
+  options.elements = elements;
+  ancf::CableModel<3> model = ancf::make_model<3>(alpha, options);
+  Eigen::VectorXd q = ancf::analyze_vertical(model, options).q;
+  return {std::move(model), std::move(q)};
+}
+
+GyroscopicSpectrum spectrum(const State& s, GyroscopicOptions options = {}) {
+  GyroscopicSpectrum r = gyroscopic_spectrum(s.model, s.q, options);
+  EXPECT_TRUE(r.converged()) << r.detail;
+  return r;
+}
+
+double nearest_frequency_error(const GyroscopicSpectrum& s, double frequency) {
+  double error = INFINITY;
+  for (Complex l : s.eigenvalues) error = std::min(error, std::abs(l.imag() - frequency));
+  return error;
+}
+
+// The largest error of the rotating-frame frequencies |W_k - omega| and W_k + omega, k = 1..4.
+double vertical_frequency_error(double alpha, int elements) {
+  GyroscopicOptions options;
+  options.eigenvalues = 20;
+  const GyroscopicSpectrum s = spectrum(vertical_state(alpha, elements), options);
+  EXPECT_FALSE(s.symmetry_removed);  // the rotation maps the vertical state to itself
+  for (Complex l : s.eigenvalues) EXPECT_LE(std::abs(l.real()), 1e-10 * std::abs(l)) << l;
+  EXPECT_EQ(s.verdict, Verdict::Stable);
+  EXPECT_EQ(s.max_real_part, 0.0);
+  const double omega = std::sqrt(alpha);
+  double worst = 0.0;
+  for (int k = 1; k <= 4; ++k) {
+    const double w = linear::bessel_zero_j0(k) / 2.0;
+    worst = std::max({worst, nearest_frequency_error(s, std::abs(w - omega)), nearest_frequency_error(s, w + omega)});
+  }
+  return worst;
+}
+
+// Below alpha_1 every eigenvalue is on the axis (exactly, after the symmetrization), at the continuum's
+// frequencies to the mesh's accuracy, which improves as elements are added.
+TEST(GyroscopicSpectrum, VerticalStateOscillatesAtTheRotatingFrameFrequencies) {
+  for (double alpha : {0.5, 1.2}) {
+    const double coarse = vertical_frequency_error(alpha, 16);
+    const double fine = vertical_frequency_error(alpha, 32);
+    RecordProperty("error_16_alpha_" + std::to_string(alpha), std::to_string(coarse));
+    RecordProperty("error_32_alpha_" + std::to_string(alpha), std::to_string(fine));
+    EXPECT_LT(coarse, 1e-3) << alpha;
+    EXPECT_LT(fine, 0.25 * coarse) << alpha;
+  }
+}
+
+// Mode n has n - 1 unstable stiffness directions in its plane and n - 1 out of it (Sturm-Liouville).
+TEST(GyroscopicSpectrum, ModeNHasNMinusOneNegativeDirectionsInAndOutOfPlane) {
+  const shooting::ContinuumReference continuum;
+  for (int n = 1; n <= 5; ++n) {
+    const GyroscopicSpectrum s = spectrum(branch_state(1.3 * continuum.critical_alpha(n), n, 64));
+    EXPECT_EQ(s.negative_in_plane, n - 1) << n;
+    EXPECT_EQ(s.negative_out_of_plane, n - 1) << n;
+    EXPECT_TRUE(s.symmetry_removed);
+    EXPECT_LT(s.symmetry_residual, 1e-4) << n;
+  }
+}
+
+// Kelvin-Tait-Chetaev: without G every negative direction is a real unstable eigenvalue; with damping
+// relative to the rotating frame, G or not, the count with positive real part is the negative count.
+TEST(GyroscopicSpectrum, UnstableCountIsTheNegativeStiffnessCountWithoutGOrWithDamping) {
+  for (auto [alpha, mode] : {std::pair{14.6789, 2}, std::pair{20.0, 2}, std::pair{40.7747, 3}, std::pair{60.0, 3}}) {
+    const State state = branch_state(alpha, mode, 64);
+    GyroscopicOptions without_g;
+    without_g.coriolis = false;
+    const GyroscopicSpectrum plain = spectrum(state, without_g);
+    EXPECT_EQ(plain.negative_stiffness(), 2 * (mode - 1)) << alpha;
+    EXPECT_EQ(plain.unstable_count, plain.negative_stiffness()) << alpha;
+    EXPECT_EQ(plain.verdict, Verdict::Divergence) << alpha;
+    for (bool coriolis : {true, false}) {
+      GyroscopicOptions damped;
+      damped.coriolis = coriolis;
+      damped.damping = 0.5;
+      const GyroscopicSpectrum d = spectrum(state, damped);
+      EXPECT_EQ(d.unstable_count, d.negative_stiffness()) << alpha << " coriolis " << coriolis;
+      EXPECT_GT(d.max_real_part, 0.0) << alpha;
+    }
+  }
+}
+
+// Mode 1 has no negative stiffness: stable with or without damping, every Krein signature positive.
+TEST(GyroscopicSpectrum, ModeOneIsStableWithAndWithoutDamping) {
+  for (double alpha : {2.0, 5.0, 15.0, 40.0}) {
+    const State state = branch_state(alpha, 1, 64);
+    const GyroscopicSpectrum s = spectrum(state);
+    EXPECT_EQ(s.verdict, Verdict::Stable) << alpha;
+    EXPECT_EQ(s.max_real_part, 0.0) << alpha;
+    EXPECT_EQ(s.negative_stiffness(), 0) << alpha;
+    for (std::size_t k = 0; k < s.eigenvalues.size(); ++k) {
+      EXPECT_EQ(s.eigenvalues[k].real(), 0.0) << alpha;
+      EXPECT_EQ(s.krein[k], 1) << alpha << " " << s.eigenvalues[k];
+    }
+    GyroscopicOptions damped;
+    damped.damping = 0.5;
+    const GyroscopicSpectrum d = spectrum(state, damped);
+    EXPECT_EQ(d.verdict, Verdict::Stable) << alpha;
+    EXPECT_LT(d.max_real_part, 0.0) << alpha;  // the symmetry's eigenvalue 0 is removed, not just small
+    EXPECT_EQ(d.unstable_count, 0) << alpha;
+  }
+}
+
+// The in-plane block is the planar model: its lowest stiffness eigenvalues are the planar analysis's.
+TEST(GyroscopicSpectrum, InPlaneBlockRecoversThePlanarSpectrum) {
+  for (auto [alpha, mode] : {std::pair{14.6789, 2}, std::pair{40.7747, 3}}) {
+    ancf::AnalysisOptions options;
+    options.stability.tolerance = 1e-13;
+    const shooting::Equilibrium e = shooting::ShootingSolver().solve(alpha, mode);
+    const std::vector<double> planar = ancf::analyze_equilibrium<2>(e, options).modal.eigenvalues;
+    GyroscopicOptions tight;
+    tight.eigen_solver.tolerance = 1e-13;
+    const GyroscopicSpectrum s = spectrum(branch_state(alpha, mode, options.elements), tight);
+    ASSERT_GE(s.in_plane_stiffness.size(), planar.size());
+    for (std::size_t k = 0; k < planar.size(); ++k) {
+      EXPECT_NEAR(s.in_plane_stiffness[k], planar[k], 1e-8 * std::abs(planar[k])) << alpha << " " << k;
+    }
+  }
+}
+
+// The projection onto 40 stiffness modes per block (with the static correction) against every mode: to
+// 1e-8 on 12 elements (the in-plane block of 50 is then projected onto 40 modes and the correction); on 24
+// elements the truncated out-of-plane block (40 of 49 modes) leaves up to 7e-7 (measured), within 2e-6.
+TEST(GyroscopicSpectrum, ProjectionAgreesWithTheFullProblem) {
+  for (auto [elements, tolerance] : {std::pair{12, 1e-8}, std::pair{24, 2e-6}}) {
+    for (auto [alpha, mode] : {std::pair{5.0, 1}, std::pair{14.6789, 2}, std::pair{20.0, 2}}) {
+      const State state = branch_state(alpha, mode, elements);
+      GyroscopicOptions dense;
+      dense.method = Method::Dense;
+      const GyroscopicSpectrum full = spectrum(state, dense);
+      const GyroscopicSpectrum projected = spectrum(state);
+      EXPECT_LT(projected.basis_size, full.basis_size + 1);
+      ASSERT_GE(projected.eigenvalues.size(), 12u);
+      ASSERT_GE(full.eigenvalues.size(), 12u);
+      for (std::size_t k = 0; k < 12; ++k) {
+        EXPECT_LE(std::abs(projected.eigenvalues[k] - full.eigenvalues[k]), tolerance * std::abs(full.eigenvalues[k]))
+            << elements << " elements, alpha " << alpha << ", " << k << ": " << projected.eigenvalues[k] << " vs "
+            << full.eigenvalues[k];
+        EXPECT_EQ(projected.krein[k], full.krein[k]) << elements << " " << alpha << " " << k;
+      }
+      EXPECT_EQ(projected.verdict, full.verdict) << elements << " " << alpha;
+    }
+  }
+}
+
+// The reduction against the unreduced problem: the companion of M^-1 K and M^-1 G has two eigenvalues
+// near zero (the symmetry and its Jordan partner, split by the statics' round-off) and otherwise the
+// reduced spectrum. A soft chain keeps the unreduced companion well conditioned.
+TEST(GyroscopicSpectrum, SymmetryRemovalKeepsEveryOtherEigenvalue) {
+  const State state = branch_state(14.6789, 2, 8, 1e3);
+  GyroscopicOptions dense;
+  dense.method = Method::Dense;
+  dense.eigenvalues = 12;
+  const GyroscopicSpectrum reduced = spectrum(state, dense);
+  const Eigen::MatrixXd m(state.model.mass());
+  const Eigen::MatrixXd k(state.model.tangent_stiffness(state.q));
+  const Eigen::MatrixXd g(state.model.gyroscopic_matrix());
+  const Eigen::Index n = m.rows();
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(2 * n, 2 * n);
+  a.topRightCorner(n, n).setIdentity();
+  a.bottomLeftCorner(n, n) = -m.ldlt().solve(k);
+  a.bottomRightCorner(n, n) = -m.ldlt().solve(g);
+  const Eigen::VectorXcd all = Eigen::EigenSolver<Eigen::MatrixXd>(a, false).eigenvalues();
+  std::vector<Complex> upper;
+  for (Complex l : all) {
+    if (l.imag() >= 0.0) upper.push_back(l);
+  }
+  std::sort(upper.begin(), upper.end(), [](Complex x, Complex y) { return std::abs(x) < std::abs(y); });
+  ASSERT_GE(upper.size(), 14u);
+  EXPECT_LT(std::abs(upper[1]), 1e-3);  // the symmetry's pair
+  for (std::size_t j = 0; j < 12; ++j) {
+    const Complex expected = upper[j + 2];
+    EXPECT_LE(std::abs(reduced.eigenvalues[j] - expected), 1e-7 * std::abs(expected)) << j << ": "
+        << reduced.eigenvalues[j] << " vs " << expected;
+  }
+}
+
+// Findings, not checks: the verdict of modes 2 and 3 on the default mesh at the paper's cases and beyond.
+TEST(GyroscopicSpectrum, FindingsForModesTwoAndThree) {
+  for (auto [alpha, mode] : {std::pair{10.0, 2}, std::pair{14.6789, 2}, std::pair{20.0, 2}, std::pair{30.0, 2},
+                             std::pair{25.0, 3}, std::pair{40.7747, 3}, std::pair{50.0, 3}, std::pair{60.0, 3}}) {
+    const GyroscopicSpectrum s = spectrum(branch_state(alpha, mode, 64));
+    std::printf("finding: mode %d alpha %.4f: verdict %d, max Re %.6e, frequency %.6f, unstable %d, negative %d/%d\n",
+                mode, alpha, static_cast<int>(s.verdict), s.max_real_part, s.frequency, s.unstable_count,
+                s.negative_in_plane, s.negative_out_of_plane);
+  }
+}
+
+// The paper's third form on the default mesh: one state well under a second (measured, not asserted).
+TEST(GyroscopicSpectrum, ModeThreeOnSixtyFourElementsTakesMilliseconds) {
+  const State state = branch_state(40.7747, 3, 64);
+  const auto start = std::chrono::steady_clock::now();
+  const GyroscopicSpectrum s = spectrum(state);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  RecordProperty("seconds", std::to_string(seconds));
+  std::printf("mode 3, alpha 40.7747, 64 elements: %.4f s, verdict %d, max Re %.3e, basis %d\n", seconds,
+              static_cast<int>(s.verdict), s.max_real_part, s.basis_size);
+  EXPECT_TRUE(s.converged());
+}
+
+}  // namespace
+}  // namespace helicoseir::gyroscopic
