@@ -67,7 +67,8 @@ struct GyroscopicSpectrum {
 
   int negative_in_plane = 0;                     // negative stiffness eigenvalues of the in-plane block
   int negative_out_of_plane = 0;                 // ... of the out-of-plane block, the symmetry excluded
-  std::vector<double> in_plane_stiffness;        // K v = mu M v in plane, the computed ones, ascending
+  std::vector<double> in_plane_stiffness;        // K v = mu M v in plane, ascending: the computed modes (and
+                                                 // the Ritz values of the static correction, far above)
   std::vector<double> out_of_plane_stiffness;    // out of plane on the complement of g, ascending
 
   int basis_size = 0;                            // columns of the reduced basis

@@ -19,11 +19,14 @@
 //
 // Projection. At a planar state K and M decouple into an in-plane (x, y) block and an out-of-plane (z)
 // block; G couples y with z. W is made of the lowest stiffness modes of each block (K v = mu M v; Spectra
-// shift-invert), the out-of-plane ones with g removed from their span by a Householder reflection that maps
-// the coefficients of g to the first axis; the Rayleigh-Ritz step rotates each block's basis to diagonalize
-// its stiffness. The lowest modes miss the stiff (axial) ones, which respond quasi-statically to the Coriolis
-// forces; the static responses to those forces are added (modal truncation augmentation). With Basis::Complete every mode of each block is taken (dense eigen-solvers): the full
-// problem in modal coordinates, for small meshes and for testing the projection.
+// shift-invert). The out-of-plane ones have g removed from their span by a Householder reflection that
+// maps the coefficients of g to the first axis, and a Rayleigh-Ritz step diagonalizes the stiffness on the
+// rest. The in-plane ones are taken as they are, with the eigen-solver's values, and the lowest modes miss
+// the stiff axial ones, which respond quasi-statically to the Coriolis forces of the out-of-plane motion:
+// the static responses to those forces are added (modal truncation augmentation), with their stiffness
+// coupling to the modes kept. With Basis::Complete every mode of each block is taken (dense eigen-solvers
+// on the inverted pencil): the full problem in modal coordinates, for small meshes and for testing the
+// projection.
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 #include <string>

@@ -77,15 +77,17 @@ double vertical_frequency_error(double alpha, int elements) {
 }
 
 // Below alpha_1 every eigenvalue is on the axis (exactly, after the symmetrization), at the continuum's
-// frequencies to the mesh's accuracy, which improves as elements are added.
+// frequencies to the mesh's accuracy, which improves as elements are added: measured 3.1e-5 on 16 elements
+// and 1.0e-6 on 32 (about h^5, the consistent-mass Ritz values converging from above).
 TEST(GyroscopicSpectrum, VerticalStateOscillatesAtTheRotatingFrameFrequencies) {
   for (double alpha : {0.5, 1.2}) {
     const double coarse = vertical_frequency_error(alpha, 16);
     const double fine = vertical_frequency_error(alpha, 32);
     RecordProperty("error_16_alpha_" + std::to_string(alpha), std::to_string(coarse));
     RecordProperty("error_32_alpha_" + std::to_string(alpha), std::to_string(fine));
-    EXPECT_LT(coarse, 1e-3) << alpha;
-    EXPECT_LT(fine, 0.25 * coarse) << alpha;
+    EXPECT_LT(coarse, 5e-5) << alpha;
+    EXPECT_LT(fine, 2e-6) << alpha;
+    EXPECT_LT(fine, coarse / 8.0) << alpha;
   }
 }
 
