@@ -1,1 +1,1 @@
-helicoseir_add_stage(compare SOURCES DataFile.cpp Comparison.cpp DEPENDS common linear shooting continuation)
+helicoseir_add_stage(compare SOURCES DataFile.cpp Comparison.cpp DEPENDS common shooting continuation)
