@@ -1,8 +1,8 @@
-#include "cli/ReproduceCommand.hpp"
-
 #include <chrono>
 #include <filesystem>
 #include <iostream>
+#include <optional>
+#include <string>
 
 #include "cli/Commands.hpp"
 #include "cli/ExampleData.hpp"
@@ -17,6 +17,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
+struct ReproduceOptions {
+  std::string out = "results";
+  std::optional<std::string> data;  // comparison data; none: the shipped example (compiled in)
+  bool quiet = false;
+};
+
 // The comparison data, read and checked before any work (InputError naming the file and the line): the
 // file given with --data, or the shipped example compiled into the binary.
 void set_comparison_data(const ReproduceOptions& o, report::ReproductionSettings& settings) {
@@ -24,8 +30,6 @@ void set_comparison_data(const ReproduceOptions& o, report::ReproductionSettings
   settings.comparison_data = o.data ? report::read_checked_data(*o.data)
                                     : report::parse_checked_data(example_comparison_data(), settings.comparison_name);
 }
-
-}  // namespace
 
 int run_reproduce(const ReproduceOptions& o) {
   const auto start = std::chrono::steady_clock::now();
@@ -47,6 +51,8 @@ int run_reproduce(const ReproduceOptions& o) {
   std::cerr << "reproduce: results in " << out.string() << "/report.md (" << format_number(seconds, 3) << " s)\n";
   return 0;
 }
+
+}  // namespace
 
 void register_reproduce(CLI::App& app, Action& action) {
   auto options = std::make_shared<ReproduceOptions>();

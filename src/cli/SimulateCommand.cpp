@@ -1,8 +1,11 @@
-#include "cli/SimulateCommand.hpp"
-
+// `helicoseir simulate`: the damped rotating-frame dynamics of the ANCF chain started at an equilibrium
+// form (paper section 4, Figs. 4 and 5); its files are built in report/SimulationReport.
 #include <iostream>
+#include <string>
 
+#include "chain/PaperCases.hpp"
 #include "cli/Commands.hpp"
+#include "cli/PhysicalInput.hpp"
 #include "cli/Validators.hpp"
 #include "common/AtomicFile.hpp"
 #include "common/Errors.hpp"
@@ -14,6 +17,22 @@
 namespace helicoseir::cli {
 
 namespace {
+
+// The defaults are the paper's chain.
+struct SimulateOptions {
+  PhysicalInput input;          // --alpha or --omega (rad/s), --length (m), --gravity (m/s^2)
+  int mode = 2;                 // start form
+  double time = 3.0;            // s
+  double damping = chain::kPaperChain.damping;  // gamma, 1/s
+  int elements = 32;
+  double perturb = 0.0;         // fraction of l along the most unstable eigenvector; 0: the paper's start
+  double density = chain::kPaperChain.density;  // mu, kg/m
+  double ea = chain::kPaperChain.axial_stiffness;  // N
+  double frame_interval = 0.05; // s between the overlaid positions of frames.png
+  bool gif = true;              // animation.gif
+  std::string out = "simulation";
+  bool quiet = false;
+};
 namespace fs = std::filesystem;
 constexpr double kSampleInterval = 0.01;   // s between history samples
 // EA / (mu g l): below 10 the chain stretches by more than a tenth; above 1e9 the static Newton solve
@@ -67,8 +86,6 @@ dynamics::ChainSimulationOptions run_options(const SimulateOptions& o) {
   return r;
 }
 
-}  // namespace
-
 int run_simulate(const SimulateOptions& o) {
   const dynamics::ChainSimulationOptions run = run_options(o);
   const fs::path dir(o.out);
@@ -88,6 +105,8 @@ int run_simulate(const SimulateOptions& o) {
   std::cout << report::dump(files.summary);
   return 0;
 }
+
+}  // namespace
 
 void register_simulate(CLI::App& app, Action& action) {
   auto o = std::make_shared<SimulateOptions>();

@@ -1,8 +1,14 @@
-#include "cli/StabilityCommand.hpp"
-
+// `helicoseir stability`: the modal stability of one equilibrium (ANCF statics + lowest eigenvalues), or a
+// sweep over the branches of a mode range with stability.csv, the diagram with stable parts solid and
+// unstable parts dashed, the eigenvalues against alpha, the unstable eigenvectors of the paper's two cases
+// and report.md (built in report/StabilityReport).
 #include <iostream>
+#include <optional>
+#include <string>
 
+#include "ancf/StabilitySweep.hpp"
 #include "cli/Commands.hpp"
+#include "cli/PhysicalInput.hpp"
 #include "cli/Validators.hpp"
 #include "common/AtomicFile.hpp"
 #include "common/Errors.hpp"
@@ -15,6 +21,25 @@
 namespace helicoseir::cli {
 
 namespace {
+
+struct StabilityOptions {
+  PhysicalInput input;               // single point: --alpha or --omega
+  std::optional<int> mode;           // single point: 0 = the vertical state
+  std::string modes;                 // sweep: "N" or "N-M" (the vertical state is always included)
+  double alpha_max = 50.0;
+  std::optional<double> omega_max;   // sweep: alpha_max in rad/s, with the scales of `input`
+  int points = 50;
+  std::optional<int> elements;       // default: report::default_elements(the largest alpha asked for)
+  double ea = 1e6;                   // EA / (mu g l), or EA in N with --density
+  double ei = 0.0;                   // EI / (mu g l^3), or EI in N m^2 with --density
+  std::optional<double> density;     // mu in kg/m: makes --ea and --ei SI
+  int eigenvalues = 6;
+  double accuracy = ancf::seed_shooting_options().accuracy;  // of the shooting seed's y_free
+  bool pointwise_strain = false;     // the locking-prone plain Green strain, for comparison
+  bool json = false;
+  std::string out = ".";
+  bool quiet = false;
+};
 
 // Every option of `one` excludes every option of `other` (CLI11 reports "--a excludes --b").
 void exclude_each_other(const std::vector<CLI::Option*>& one, const std::vector<CLI::Option*>& other) {
@@ -39,12 +64,8 @@ ancf::AnalysisOptions analysis_options(const StabilityOptions& o) {
   return a;
 }
 
-report::StabilityReportSettings report_settings(const StabilityOptions& o) {
-  return {.scales = o.input.scales, .analysis = analysis_options(o)};
-}
-
 int run_point(const StabilityOptions& o) {
-  const report::StabilityReportSettings settings = report_settings(o);
+  const report::StabilityReportSettings settings{.scales = o.input.scales, .analysis = analysis_options(o)};
   const ancf::AnalysisOptions& analysis = settings.analysis;
   const double alpha = o.input.resolved_alpha();
   const ancf::EquilibriumStability r = ancf::analyze_mode(alpha, *o.mode, analysis);
@@ -56,11 +77,7 @@ int run_point(const StabilityOptions& o) {
   }
   for (const auto& w : r.warnings) std::cerr << "helicoseir: warning: " << w << '\n';
   const nlohmann::ordered_json j = report::point_json(r, settings);
-  if (o.json) {
-    std::cout << report::dump(j);
-  } else {
-    for (const auto& [key, value] : j.items()) std::cout << key << " = " << value << '\n';
-  }
+  std::cout << (o.json ? report::dump(j) : report::key_value_text(j));
   return 0;
 }
 
@@ -71,7 +88,7 @@ int run_sweep(const StabilityOptions& o) {
   for (int m = first; m <= last; ++m) sweep.modes.push_back(m);
   sweep.alpha_max = o.omega_max ? o.input.alpha_from_si("--omega-max", *o.omega_max) : o.alpha_max;
   sweep.points = o.points;
-  const report::StabilityReportSettings settings = report_settings(o);
+  const report::StabilityReportSettings settings{.scales = o.input.scales, .analysis = analysis_options(o)};
   sweep.analysis = settings.analysis;
   sweep.validate();
   ensure_writable_directory(o.out);
@@ -86,8 +103,6 @@ int run_sweep(const StabilityOptions& o) {
   return 0;
 }
 
-}  // namespace
-
 int run_stability(const StabilityOptions& o) {
   if (o.mode.has_value() == !o.modes.empty()) {
     throw InputError("give either --mode N (one equilibrium, with --alpha or --omega) or --modes N-M (a sweep "
@@ -95,6 +110,8 @@ int run_stability(const StabilityOptions& o) {
   }
   return o.mode ? run_point(o) : run_sweep(o);
 }
+
+}  // namespace
 
 void register_stability(CLI::App& app, Action& action) {
   auto o = std::make_shared<StabilityOptions>();

@@ -1,5 +1,5 @@
 #pragma once
-// Validators for every numeric option: the text is read by the one decimal rule of compare/DecimalText.hpp
+// Validators for every numeric option: the text is read by the one decimal rule of common/DecimalText.hpp
 // (also used for data files), and every rejection names the value and the valid range in words a user
 // reads once and understands (CLI11's own Range and NonNegativeNumber print "Value abc not in range" or
 // DBL_MAX in full; CLI11 prefixes the option's name).
@@ -18,25 +18,11 @@
 #include <utility>
 
 #include "common/Errors.hpp"
-#include "compare/DecimalText.hpp"
+#include "common/DecimalText.hpp"
 
 namespace helicoseir::cli {
 
 namespace detail {
-
-// `value` written so that CLI11's conversion (strtoll, strtold) reads back exactly `value`: integers in
-// plain decimal; doubles with 17 significant digits, which lie closer to the double than half its ulp by
-// more than a long double's precision, so that strtold and the cast to double return it unchanged.
-template <class Number>
-std::string canonical_text(Number value) {
-  if constexpr (std::is_floating_point_v<Number>) {
-    char buffer[32];
-    const auto end = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::scientific, 16).ptr;
-    return std::string(buffer, end);
-  } else {
-    return std::to_string(value);
-  }
-}
 
 // A `Number` (long long or double) read by the decimal rule for which `valid(value)` holds; `kind` is "a
 // number" or "an integer", `range_text` is shown in the message and `description` in --help.
@@ -69,16 +55,6 @@ CLI::Validator number_where(Predicate valid, const std::string& range_text) {
   return decimal_where<double>(valid, "a number", range_text, range_text);
 }
 
-// "N" or "N-M" with N <= M in the decimal rule (no bounds on N).
-inline std::optional<std::pair<long long, long long>> parse_integer_range(std::string_view text) {
-  const auto dash = text.find('-', 1);  // a leading '-' is the sign of N
-  long long first = 0, last = 0;
-  if (parse_decimal(text.substr(0, dash), first) != ParsedNumber::Ok) return std::nullopt;
-  if (dash == std::string_view::npos) return std::pair{first, first};
-  if (parse_decimal(text.substr(dash + 1), last) != ParsedNumber::Ok || last < first) return std::nullopt;
-  return std::pair{first, last};
-}
-
 }  // namespace detail
 
 // A finite number > bound, >= bound, or in the half-open interval (low, high].
@@ -105,7 +81,7 @@ inline CLI::Validator mode_range(int low, int high) {
       "N or N-M with " + std::to_string(low) + " <= N <= M <= " + std::to_string(high);
   return CLI::Validator(
       [low, high, range_text](const std::string& text) -> std::string {
-        const auto range = detail::parse_integer_range(text);
+        const auto range = parse_integer_range(text);
         if (!range) return "'" + text + "' is not a range of modes; valid: " + range_text;
         if (range->first < low || range->second > high) return text + " is out of range; valid: " + range_text;
         return {};
@@ -124,7 +100,7 @@ inline void add_accuracy_option(CLI::App* command, double& accuracy, const std::
 
 // The first and last mode of a --modes text that mode_range() accepted (InputError for any other text).
 inline std::pair<int, int> parse_mode_range(const std::string& text) {
-  const auto range = detail::parse_integer_range(text);
+  const auto range = parse_integer_range(text);
   if (!range || range->first < 1 || range->second > std::numeric_limits<int>::max()) {
     throw InputError("--modes '" + text + "' is not a valid range: give N or N-M with 1 <= N <= M");
   }

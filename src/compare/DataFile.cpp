@@ -6,7 +6,7 @@
 
 #include "common/Errors.hpp"
 #include "common/Limits.hpp"
-#include "compare/DecimalText.hpp"
+#include "common/DecimalText.hpp"
 
 namespace helicoseir::compare {
 
@@ -77,7 +77,7 @@ class LineParser {
     return fields;
   }
 
-  // A number by the rule of the command line (compare/DecimalText.hpp).
+  // A number by the rule of the command line (common/DecimalText.hpp).
   double number(const std::string& field, const char* column) const {
     double v = 0.0;
     switch (parse_decimal(field, v)) {

@@ -7,7 +7,7 @@
 // - quantity: tau_free, y_free, x_free, t_top, phi_top_deg, top_tension (as in branches.csv) or
 //   alpha_critical (the branch point of mode n);
 // - value: finite number in the unit of that column; uncertainty: empty or > 0, same unit.
-// Numbers follow the command line's decimal rule (compare/DecimalText.hpp: no hex, 010 is 10).
+// Numbers follow the command line's decimal rule (common/DecimalText.hpp: no hex, 010 is 10).
 // The header line is required; blank lines (empty or only spaces and tabs) and lines starting with '#'
 // are ignored. Parsing is strict: any other deviation is an InputError naming the file, the line and
 // the field.

@@ -6,7 +6,7 @@
 
 #include "common/Errors.hpp"
 #include "compare/DataFile.hpp"
-#include "compare/DecimalText.hpp"
+#include "common/DecimalText.hpp"
 
 namespace helicoseir::compare {
 namespace {
@@ -88,7 +88,7 @@ TEST(DataFile, ModesUpToTheLastOneBornBelowTheLargestAlpha) {
   EXPECT_EQ(points[2].mode, 63);
 }
 
-// The command line's rule (compare/DecimalText.hpp) in data files: decimal only, leading zeros decimal,
+// The command line's rule (common/DecimalText.hpp) in data files: decimal only, leading zeros decimal,
 // no hex, and magnitudes a double cannot hold are out of range.
 TEST(DataFile, NumbersFollowTheDecimalRuleOfTheCommandLine) {
   expect_error("A,0x10,2,y_free,0.5,", "mode '0x10'");
