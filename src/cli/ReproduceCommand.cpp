@@ -5,7 +5,7 @@
 #include <string>
 
 #include "cli/Commands.hpp"
-#include "cli/ExampleData.hpp"
+#include "report/ExampleData.hpp"
 #include "common/AtomicFile.hpp"
 #include "common/Format.hpp"
 #include "common/Progress.hpp"
@@ -26,9 +26,9 @@ struct ReproduceOptions {
 // The comparison data, read and checked before any work (InputError naming the file and the line): the
 // file given with --data, or the shipped example compiled into the binary.
 void set_comparison_data(const ReproduceOptions& o, report::ReproductionSettings& settings) {
-  settings.comparison_name = o.data.value_or(std::string(kExampleComparisonName));
+  settings.comparison_name = o.data.value_or(std::string(report::kExampleComparisonName));
   settings.comparison_data = o.data ? report::read_checked_data(*o.data)
-                                    : report::parse_checked_data(example_comparison_data(), settings.comparison_name);
+                                    : report::parse_checked_data(report::example_comparison_data(), settings.comparison_name);
 }
 
 int run_reproduce(const ReproduceOptions& o) {

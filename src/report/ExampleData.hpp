@@ -3,7 +3,7 @@
 // so that an installed `helicoseir reproduce` has it on any machine, with no path into the source tree.
 #include <string_view>
 
-namespace helicoseir::cli {
+namespace helicoseir::report {
 
 // The name the data is shown under in reports and messages.
 inline constexpr std::string_view kExampleComparisonName = "example-comparison.csv";
@@ -11,4 +11,4 @@ inline constexpr std::string_view kExampleComparisonName = "example-comparison.c
 // The file's text, byte for byte.
 std::string_view example_comparison_data();
 
-}  // namespace helicoseir::cli
+}  // namespace helicoseir::report
