@@ -121,10 +121,10 @@ void register_stability(CLI::App& app, Action& action) {
       "K v = lambda M v (one point with --mode, or a sweep over --modes to --alpha-max)");
   o->input.add_options(cmd);
   auto* mode = cmd->add_option("--mode", o->mode, "one equilibrium: mode n >= 1, or 0 for the vertical state")
-                   ->transform(integer_in(0, 50));
+                   ->transform(integer_in(0, kMaxMode));
   auto* modes =
       cmd->add_option("--modes", o->modes, "sweep: modes 'N' or 'N-M' (the vertical state is always included)")
-          ->check(mode_range(1, 50));
+          ->check(mode_range(1, kMaxMode));
   auto* alpha_max =
       cmd->add_option("--alpha-max", o->alpha_max, "sweep: largest alpha, 0 < alpha-max <= 1e4 (default 50)")
           ->transform(number_in(0.0, kMaxAlpha, "0 < alpha-max <= 1e4"));

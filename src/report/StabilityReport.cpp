@@ -7,8 +7,8 @@
 
 #include "common/AtomicFile.hpp"
 #include "common/Format.hpp"
-#include "linear/BesselLinearization.hpp"
 #include "output/Figure.hpp"
+#include "shooting/ContinuumReference.hpp"
 
 namespace helicoseir::report {
 
@@ -292,8 +292,9 @@ std::string stability_report(const std::vector<ancf::BranchStability>& branches,
     }
     if (b.mode == 0) {
       s << "The count steps up by one at each branch point alpha_n = j0n^2/4 (";
-      for (int n = 1; linear::critical_alpha(n) < b.points.back().alpha; ++n) {
-        s << (n > 1 ? ", " : "") << format_number(linear::critical_alpha(n), 6);
+      const shooting::ContinuumReference continuum;
+      for (int n = 1; continuum.mode_exists(n, b.points.back().alpha); ++n) {
+        s << (n > 1 ? ", " : "") << format_number(continuum.critical_alpha(n), 6);
       }
       s << "); the table gives the sampled points.\n\n";
     }

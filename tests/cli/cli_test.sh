@@ -78,7 +78,7 @@ check "diagram modes 3-1" 2 "--modes: '3-1' is not a range of modes; valid: N or
 check "diagram modes 0" 2 "--modes: 0 is out of range; valid: N or N-M" -- diagram --modes 0
 check "diagram modes 1-" 2 "--modes: '1-' is not a range of modes" -- diagram --modes 1-
 check "diagram modes > 63" 2 "--modes: 1-64 is out of range; valid: N or N-M with 1 <= N <= M <= 63" -- diagram --modes 1-64
-check "stability modes > 50" 2 "--modes: 1-51 is out of range; valid: N or N-M with 1 <= N <= M <= 50" -- stability --modes 1-51
+check "stability modes > 63" 2 "--modes: 1-64 is out of range; valid: N or N-M with 1 <= N <= M <= 63" -- stability --modes 1-64
 check "diagram alpha-max abc" 2 "--alpha-max: 'abc' is not a number in decimal notation; valid: alpha_M" -- diagram --modes 1 --alpha-max abc
 check "diagram alpha-max < alpha_M" 2 "alpha-max = 5 is out of range: mode 2 needs alpha-max in \(alpha_2 = 7.6178" -- diagram --modes 2 --alpha-max 5
 check "diagram alpha-max > 1e4" 2 "1e5 is out of range; valid: .*<= 1e4" -- diagram --modes 1 --alpha-max 1e5
@@ -92,7 +92,7 @@ check "diagram alpha and omega max" 2 "excludes" -- diagram --modes 1 --alpha-ma
 check "diagram unknown" 2 "--bogus" -- diagram --bogus
 check "stability neither form" 2 "give either --mode N" -- stability
 check "stability no rate" 2 "--alpha A" -- stability --mode 1
-check "stability mode -1" 2 "--mode: -1 is out of range; valid: an integer from 0 to 50" -- stability --mode -1 --alpha 5
+check "stability mode -1" 2 "--mode: -1 is out of range; valid: an integer from 0 to 63" -- stability --mode -1 --alpha 5
 check "stability mode absent" 2 "mode 3 does not exist at alpha = 5: it needs alpha > alpha_3 = 18.72" -- stability --mode 3 --alpha 5
 check "stability elements 0" 2 "--elements: 0 is out of range; valid: an integer from 1 to 100000" -- stability --mode 1 --alpha 5 --elements 0
 check "stability ea 0" 2 "--ea: 0 is out of range; valid: > 0" -- stability --mode 1 --alpha 5 --ea 0
@@ -213,7 +213,7 @@ expect "diagram modes 08-09" test "$(tail -n +2 "$work/m89/branches.csv" | cut -
 # Integers are decimal with an optional sign; each refusal names the value and the range exactly.
 expect "critical modes 0099 is 99 rows" test "$("$bin" critical --modes 0099 2>&1 | grep -c '^[0-9]')" -eq 99
 expect "critical modes +7 is seven rows" test "$("$bin" critical --modes +7 2>&1 | grep -c '^[0-9]')" -eq 7
-check "stability mode -010 is an integer, out of range" 2 "^helicoseir: --mode: -010 is out of range; valid: an integer from 0 to 50 " -- stability --mode -010 --alpha 5
+check "stability mode -010 is an integer, out of range" 2 "^helicoseir: --mode: -010 is out of range; valid: an integer from 0 to 63 " -- stability --mode -010 --alpha 5
 check "critical modes 0x10" 2 "^helicoseir: --modes: '0x10' is not an integer in decimal notation; valid: an integer from 1 to 100000 " -- critical --modes 0x10
 check "critical modes 100001" 2 "^helicoseir: --modes: 100001 is out of range; valid: an integer from 1 to 100000 " -- critical --modes 100001
 check "alpha ' 5'" 2 "^helicoseir: --alpha: ' 5' is not a number in decimal notation; valid: 0 < alpha <= 1e4 " -- solve --alpha " 5" --mode 1
