@@ -26,9 +26,8 @@ struct DiagramOptions {
   std::optional<double> omega_max;
   std::vector<double> at_omega;
   PhysicalInput input;
-  bool log_alpha = false;
+  bool log_alpha = false, onset = false, quiet = false;
   std::string out = ".";
-  bool quiet = false;
 };
 
 // The settings asked for, validated. validate() speaks of alpha; with rad/s input, the message also says
@@ -59,7 +58,7 @@ int run_diagram(const DiagramOptions& o) {
       continuation::compute_diagram(settings, [&](const std::string& message) { progress.update(message); });
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   progress.update("writing figures");
-  const report::DiagramFiles files{!settings.labels.empty(), o.log_alpha};  // shapes with --at or --at-omega
+  const report::DiagramFiles files{!settings.labels.empty(), o.log_alpha, o.onset};  // shapes with --at or --at-omega
   const bool drawn = report::write_diagram(o.out, d, files);
   outputs.commit();
   progress.finish();
@@ -95,6 +94,7 @@ void register_diagram(CLI::App& app, Action& action) {
   at->excludes(at_omega);
   options->input.add_scale_options(cmd);
   cmd->add_flag("--log-alpha", options->log_alpha, "logarithmic alpha axis in diagram.png/.svg");
+  cmd->add_flag("--onset", options->onset, "draw the normal-form onset law beside each branch (onset_law.csv)");
   cmd->add_option("--out", options->out, "output folder, created if needed (default .)");
   cmd->add_flag("--quiet", options->quiet, "no progress on stderr");
   cmd->callback([options, &action] { action = [options] { return run_diagram(*options); }; });

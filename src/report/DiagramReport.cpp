@@ -1,10 +1,12 @@
 #include "report/DiagramReport.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <sstream>
 
 #include "common/Format.hpp"
+#include "shooting/NormalForm.hpp"
 
 namespace helicoseir::report {
 
@@ -140,8 +142,35 @@ output::Figure shapes_figure(const BifurcationDiagram& d) {
   return f;
 }
 
+DiagramOverlay onset_overlay(const BifurcationDiagram& d) {
+  constexpr int kSamples = 41;
+  std::ostringstream csv;
+  csv << "mode,alpha,y_free_law\n";
+  DiagramOverlay overlay;
+  const double alpha_max = d.branches.front().points.back().equilibrium.alpha;
+  for (std::size_t i = 1; i < d.branches.size(); ++i) {
+    const int n = d.branches[i].mode;
+    const double alpha_n = d.branches[i].points.front().equilibrium.alpha;
+    const shooting::PitchforkCoefficients law = shooting::pitchfork_coefficients(n);
+    const double reach = std::min(0.1 / std::abs(law.onset_correction), alpha_max - alpha_n);
+    for (int k = 0; k < kSamples; ++k) {
+      const double t = static_cast<double>(k) / (kSamples - 1);
+      const double distance = reach * t * t;  // dense near alpha_n, where the curve is steep
+      csv << n << ',' << format_number(alpha_n + distance) << ','
+          << format_number(law.onset_coefficient * std::sqrt(distance) * (1.0 + law.onset_correction * distance))
+          << '\n';
+    }
+    overlay.plots.push_back("'onset_law.csv' using 2:(column(1) == " + std::to_string(n) +
+                            " ? $3 : NaN) with lines dt 2 lw 2 lc rgb 'black' " +
+                            (i == 1 ? "title 'onset law c_n sqrt(d)(1 + d_n d)'" : "notitle"));
+  }
+  overlay.data.push_back({"onset_law.csv", csv.str()});
+  return overlay;
+}
+
 bool write_diagram(const std::filesystem::path& dir, const BifurcationDiagram& d, const DiagramFiles& files) {
-  std::vector<output::Figure> figures{diagram_figure(d, files.log_alpha, "diagram")};
+  std::vector<output::Figure> figures{
+      diagram_figure(d, files.log_alpha, "diagram", files.onset ? onset_overlay(d) : DiagramOverlay{})};
   if (files.shapes) figures.push_back(shapes_figure(d));
   return output::render(dir, figures);
 }
@@ -156,7 +185,7 @@ std::string diagram_summary(const BifurcationDiagram& d, double seconds, const s
     << (d.branches.size() == 2 ? " mode), " : " modes), ") << d.point_count() << " points, "
     << count[SpecialType::BranchPoint] << " BP, " << count[SpecialType::Fold] << " LP, " << count[SpecialType::Label]
     << " UZ in " << seconds << " s; wrote " << out << "/{branches.csv,special_points.csv"
-    << (drawn ? ",diagram.png,diagram.svg" : ",diagram.gp")
+    << (files.onset ? ",onset_law.csv" : "") << (drawn ? ",diagram.png,diagram.svg" : ",diagram.gp")
     << (files.shapes ? (drawn ? ",shapes.png,shapes.svg" : ",shapes.csv,shapes.gp") : "") << "}\n";
   return s.str();
 }

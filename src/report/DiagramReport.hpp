@@ -31,9 +31,15 @@ output::Figure diagram_figure(const continuation::BifurcationDiagram& d, bool lo
 // The chain shapes at the labelled points, one panel per labelled alpha (data: shapes.csv).
 output::Figure shapes_figure(const continuation::BifurcationDiagram& d);
 
+// The normal form y_free = c_n sqrt(d) (1 + d_n d), d = alpha - alpha_n, beside each mode's branch near its
+// branch point (shooting/NormalForm.hpp): onset_law.csv (mode,alpha,y_free_law) and one dashed curve per
+// mode, from alpha_n to where |d_n d| reaches 0.1 (there the law's next term is of order 1e-2), or alpha_max.
+DiagramOverlay onset_overlay(const continuation::BifurcationDiagram& d);
+
 struct DiagramFiles {
   bool shapes = false;     // the shapes figure too (labels were requested)
   bool log_alpha = false;  // logarithmic alpha axis
+  bool onset = false;      // the onset laws drawn over the diagram (onset_overlay)
 };
 
 // The diagram figure ("diagram") and, if asked, the shapes figure, with their data, rendered into `dir`;

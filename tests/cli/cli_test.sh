@@ -317,6 +317,8 @@ check "solve 1e-9 above alpha_10 refuses" 3 "determined only to [0-9.e-]+ relati
 check "solve 1e-9 above alpha_10 on request" 0 '"y_free": 9.354' -- solve --alpha 234.61977860354335 --mode 10 --accuracy 1e-5 --json
 check "diagram label 3e-15 above alpha_1 refused" 3 "labelled point alpha = 1.4457964907367 on mode 1 cannot be given" -- diagram --modes 1 --alpha-max 5 --at 1.4457964907367 --out "$work/dl" --no-figures
 check "diagram label on request" 0 "1 UZ" -- diagram --modes 1 --alpha-max 5 --at 1.4457964907367 --accuracy 0.5 --out "$work/dl" --no-figures
+check "diagram --onset writes the law" 0 "onset_law.csv" -- diagram --modes 1-2 --alpha-max 10 --onset --out "$work/onset" --no-figures
+expect "onset_law.csv: header and 41 rows per mode" test "$(head -1 "$work/onset/onset_law.csv"),$(wc -l <"$work/onset/onset_law.csv")" = "mode,alpha,y_free_law,83"
 expect "diagram label = solve" test "$(grep '^UZ' "$work/dl/special_points.csv" | cut -d, -f5)" = \
   "$("$bin" solve --alpha 1.4457964907367 --mode 1 --accuracy 0.5 --json | sed -n 's/.*"y_free": \([^,]*\),/\1/p')"
 check "stability mode 4 at alpha 130" 0 '"unstable_count": 3' -- stability --alpha 130 --mode 4 --elements 64 --json

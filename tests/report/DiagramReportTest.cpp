@@ -12,6 +12,8 @@
 
 #include "common/TestFiles.hpp"
 #include "report/DiagramReport.hpp"
+#include "shooting/NormalForm.hpp"
+#include "shooting/ShootingSolver.hpp"
 
 namespace helicoseir::report {
 namespace {
@@ -148,6 +150,38 @@ TEST_F(DiagramReport, SummaryCountsThePointsAndNamesTheFilesWritten) {
   EXPECT_EQ(diagram_summary(d(), 2, "o", {}, false),
             "diagram: 6 branches (vertical state and 5 modes), " + points +
                 " points, 9 BP, 0 LP, 7 UZ in 2 s; wrote o/{branches.csv,special_points.csv,diagram.gp}\n");
+}
+
+// diagram --onset: the law's curve starts at each branch point with y = 0, follows the shooting solutions
+// near it far better than its leading term does (the d_n term is right) and ends where
+// |d_n d| = 0.1; one dashed clause per mode.
+TEST_F(DiagramReport, OnsetOverlayFollowsTheShootingSolutionsNearEachBranchPoint) {
+  const DiagramOverlay overlay = onset_overlay(d());
+  ASSERT_EQ(overlay.data.size(), 1u);
+  EXPECT_EQ(overlay.data[0].name, "onset_law.csv");
+  EXPECT_EQ(overlay.plots.size(), d().branches.size() - 1);
+  const auto rows = parse_csv(overlay.data[0].content);
+  EXPECT_EQ(rows[0], (std::vector<std::string>{"mode", "alpha", "y_free_law"}));
+  ASSERT_EQ(rows.size(), 1 + 41 * (d().branches.size() - 1));
+  const shooting::ShootingSolver solver;
+  for (std::size_t b = 1; b < d().branches.size(); ++b) {
+    const int mode = d().branches[b].mode;
+    const double alpha_n = d().branches[b].points.front().equilibrium.alpha;
+    const auto& first = rows[1 + 41 * (b - 1)];
+    EXPECT_EQ(std::stoi(first[0]), mode);
+    EXPECT_NEAR(std::stod(first[1]), alpha_n, 1e-13 * alpha_n);
+    EXPECT_EQ(std::stod(first[2]), 0.0);
+    const double d_n = shooting::pitchfork_coefficients(mode).onset_correction;
+    for (int k = 1; k <= 3; ++k) {
+      const auto& row = rows[1 + 41 * (b - 1) + k];
+      const double distance = std::stod(row[1]) - alpha_n;
+      const double y = solver.solve(std::stod(row[1]), mode).y_free;
+      // The leading term alone is off by |d_n d|; with d_n the law must be far closer (measured 0.002 to 0.016 of it).
+      EXPECT_LT(std::abs(std::stod(row[2]) / y - 1.0), 0.05 * std::abs(d_n * distance)) << "mode " << mode << ", sample " << k;
+    }
+    const double reach = std::stod(rows[41 * b][1]) - alpha_n;
+    EXPECT_NEAR(std::abs(d_n) * reach, 0.1, 1e-9) << "mode " << mode;
+  }
 }
 
 }  // namespace
