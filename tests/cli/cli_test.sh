@@ -134,7 +134,7 @@ check "reproduce mode absent in data" 2 "nomode.csv line 2: mode 3 does not exis
 expect "reproduce bad data is quick" test "$(exit_code timeout 3 "$bin" reproduce --data "$work/bad.csv" --out "$work/rep" --quiet)" -eq 2
 expect "reproduce bad data creates nothing" test ! -e "$work/rep"
 
-# One rule for numbers (README; compare/DecimalText.hpp): decimal only, leading zeros decimal (010 is 10),
+# One rule for numbers (README; common/DecimalText.hpp): decimal only, leading zeros decimal (010 is 10),
 # an optional sign. Every numeric option of every command but simulate, fed hostile values, fails with
 # exit 2 and a message naming the option and the valid range. Each command line is valid without it.
 hostile_common=("" " " " 5" "5 " "0x10" "0x1p3" "12abc" "inf" "nan" "+-1" "++1")
