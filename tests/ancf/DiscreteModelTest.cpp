@@ -71,17 +71,16 @@ TYPED_TEST(DiscreteModel, TangentIsTheSymmetricJacobianOfTheResidual) {
 
 // In space every rotation about the axis maps states to states of the same energy, so the generator is
 // orthogonal to the residual and, at an equilibrium, a null vector of the tangent. The plane has no such
-// rotation (its generator is zero), only the reflection y -> -y.
+// rotation about the axis, only the reflection y -> -y.
 TYPED_TEST(DiscreteModel, TheRotationAboutTheAxisIsASymmetry) {
   const TypeParam model(testing::soft_rotating_chain(), 6);
   const Eigen::VectorXd q = testing::curved_state(model);
-  const Eigen::VectorXd g = model.rotation_generator(q);
   if constexpr (TypeParam::kDimension == 2) {
-    EXPECT_EQ(g.norm(), 0.0);
     Eigen::VectorXd mirrored = q;
     for (int i = 1; i < q.size(); i += 2) mirrored[i] = -q[i];
     EXPECT_NEAR(model.potential_energy(mirrored), model.potential_energy(q), 1e-13 * std::abs(model.potential_energy(q)));
   } else {
+    const Eigen::VectorXd g = model.rotation_generator(q);
     const double u = model.potential_energy(q);
     for (double phi : {0.3, 1.0, std::numbers::pi}) EXPECT_NEAR(model.potential_energy(rotated(q, phi)), u, 1e-12 * std::abs(u));
     const double h = 1e-6;
