@@ -40,11 +40,6 @@ constexpr double kSampleInterval = 0.01;   // s between history samples
 constexpr double kMinStiffness = 10.0, kMaxStiffness = 1e9;
 constexpr const char* kStiffnessRange = "10 to 1e9";
 
-// A finite number in the closed interval [low, high]; Validators.hpp has the open and half-open kinds only.
-CLI::Validator number_from_to(double low, double high, const std::string& range_text) {
-  return detail::number_where([low, high](double v) { return v >= low && v <= high; }, range_text);
-}
-
 void check_stiffness(const SimulateOptions& o) {
   const double ratio = o.ea / (o.density * o.input.scales.gravity * o.input.scales.length);
   if (ratio >= kMinStiffness && ratio <= kMaxStiffness) return;

@@ -1,7 +1,8 @@
 // `helicoseir stability`: the modal stability of one equilibrium (ANCF statics + lowest eigenvalues), or a
 // sweep over the branches of a mode range with stability.csv, the diagram with stable parts solid and
 // unstable parts dashed, the eigenvalues against alpha, the unstable eigenvectors of the paper's two cases
-// and report.md (built in report/StabilityReport).
+// and report.md (built in report/StabilityReport). With --3d, the verdict in space of one equilibrium: the
+// gyroscopic spectrum with the Coriolis force (report/GyroscopicReport).
 #include <iostream>
 #include <optional>
 #include <string>
@@ -15,6 +16,7 @@
 #include "common/Format.hpp"
 #include "common/Limits.hpp"
 #include "common/Progress.hpp"
+#include "report/GyroscopicReport.hpp"
 #include "report/Json.hpp"
 #include "report/StabilityReport.hpp"
 
@@ -33,7 +35,9 @@ struct StabilityOptions {
   double ea = 1e6;                   // EA / (mu g l), or EA in N with --density
   double ei = 0.0;                   // EI / (mu g l^3), or EI in N m^2 with --density
   std::optional<double> density;     // mu in kg/m: makes --ea and --ei SI
-  int eigenvalues = 6;
+  std::optional<int> eigenvalues;    // listed: default 6 in the plane, 12 in space
+  bool three_d = false;              // the chain in space: the gyroscopic spectrum of the planar equilibrium
+  double damping = 0.0;              // --3d: gamma of D = gamma M, in sqrt(g/l), or 1/s with --omega
   double accuracy = ancf::seed_shooting_options().accuracy;  // of the shooting seed's y_free
   bool pointwise_strain = false;     // the locking-prone plain Green strain, for comparison
   bool json = false;
@@ -57,25 +61,50 @@ ancf::AnalysisOptions analysis_options(const StabilityOptions& o) {
   const double force = o.density ? *o.density * o.input.scales.gravity * o.input.scales.length : 1.0;
   a.axial_stiffness = o.ea / force;
   a.bending_stiffness = o.ei / (force * o.input.scales.length * o.input.scales.length);
-  a.stability.eigenvalues = o.eigenvalues;
+  a.stability.eigenvalues = o.eigenvalues.value_or(6);
   a.shooting.accuracy = o.accuracy;
   if (o.pointwise_strain) a.discretization.strain_degree = ancf::Discretization::kPointwiseStrain;
   a.validate();
   return a;
 }
 
-int run_point(const StabilityOptions& o) {
-  const report::StabilityReportSettings settings{.scales = o.input.scales, .analysis = analysis_options(o)};
-  const ancf::AnalysisOptions& analysis = settings.analysis;
-  const double alpha = o.input.resolved_alpha();
-  const ancf::EquilibriumStability r = ancf::analyze_mode(alpha, *o.mode, analysis);
-  // Locking of the default element is a numerical failure; with --pointwise-strain it is what was asked for.
-  if (!o.pointwise_strain && r.locking_suspected) {
-    throw ConvergenceError("the ANCF equilibrium at alpha = " + format_number(alpha, 6) + ", mode " +
-                           std::to_string(*o.mode) + " with " + std::to_string(analysis.elements) +
-                           " elements is not trustworthy: " + r.warnings.front());
+// Locking of the default element is a numerical failure; with --pointwise-strain it is what was asked for.
+void refuse_locking(const StabilityOptions& o, const ancf::EquilibriumStability& r) {
+  if (o.pointwise_strain || !r.locking_suspected) return;
+  throw ConvergenceError("the ANCF equilibrium at alpha = " + format_number(r.alpha, 6) + ", mode " +
+                         std::to_string(r.mode) + " with " + std::to_string(r.elements) +
+                         " elements is not trustworthy: " + r.warnings.front());
+}
+
+void print_warnings(const std::vector<std::string>& warnings) {
+  for (const auto& w : warnings) std::cerr << "helicoseir: warning: " << w << '\n';
+}
+
+int run_point_in_space(const StabilityOptions& o) {
+  report::GyroscopicReportSettings settings{.scales = o.input.scales, .si = o.input.si_given(),
+                                            .analysis = analysis_options(o), .gyroscopic = {}};
+  // With SI input every rate is in 1/s, the damping too.
+  settings.gyroscopic.damping = settings.si ? o.damping * o.input.scales.time_scale() : o.damping;
+  settings.gyroscopic.eigenvalues = o.eigenvalues.value_or(settings.gyroscopic.eigenvalues);
+  settings.gyroscopic.validate();
+  const report::GyroscopicPoint p = report::analyze_gyroscopic_point(o.input.resolved_alpha(), *o.mode, settings);
+  refuse_locking(o, p.statics);
+  if (!p.spectrum.converged()) {
+    throw ConvergenceError("the spectrum in space of mode " + std::to_string(*o.mode) + " at alpha = " +
+                           format_number(p.statics.alpha, 6) + " failed: " + report::spectrum_failure_text(p.spectrum) +
+                           "; other --elements may help");
   }
-  for (const auto& w : r.warnings) std::cerr << "helicoseir: warning: " << w << '\n';
+  print_warnings(report::gyroscopic_warnings(p, settings));
+  std::cout << (o.json ? report::dump(report::gyroscopic_json(p, settings)) : report::gyroscopic_table(p, settings));
+  return 0;
+}
+
+int run_point(const StabilityOptions& o) {
+  if (o.three_d) return run_point_in_space(o);
+  const report::StabilityReportSettings settings{.scales = o.input.scales, .analysis = analysis_options(o)};
+  const ancf::EquilibriumStability r = ancf::analyze_mode(o.input.resolved_alpha(), *o.mode, settings.analysis);
+  refuse_locking(o, r);
+  print_warnings(r.warnings);
   const nlohmann::ordered_json j = report::point_json(r, settings);
   std::cout << (o.json ? report::dump(j) : report::key_value_text(j));
   return 0;
@@ -108,6 +137,10 @@ int run_stability(const StabilityOptions& o) {
     throw InputError("give either --mode N (one equilibrium, with --alpha or --omega) or --modes N-M (a sweep "
                      "to --alpha-max)");
   }
+  if (o.three_d && !o.mode) {
+    throw InputError("--3d takes one equilibrium: give --mode N with --alpha or --omega (the sweep in space, "
+                     "--modes, is not part of this version)");
+  }
   return o.mode ? run_point(o) : run_sweep(o);
 }
 
@@ -118,7 +151,8 @@ void register_stability(CLI::App& app, Action& action) {
   auto* cmd = app.add_subcommand(
       "stability",
       "Modal stability of planar equilibria from the ANCF cable: statics by Newton, lowest eigenvalues of "
-      "K v = lambda M v (one point with --mode, or a sweep over --modes to --alpha-max)");
+      "K v = lambda M v (one point with --mode, or a sweep over --modes to --alpha-max); with --3d the verdict in "
+      "space: the gyroscopic spectrum (lambda^2 M + lambda G + K) x = 0 with the Coriolis force");
   o->input.add_options(cmd);
   auto* mode = cmd->add_option("--mode", o->mode, "one equilibrium: mode n >= 1, or 0 for the vertical state")
                    ->transform(integer_in(0, kMaxMode));
@@ -145,12 +179,23 @@ void register_stability(CLI::App& app, Action& action) {
   cmd->add_option("--ei", o->ei, "bending stiffness EI/(mu g l^3), default 0; EI in N m^2 with --density")
       ->transform(number_at_least(0.0, ">= 0"));
   cmd->add_option("--density", o->density, "linear density mu in kg/m: --ea and --ei become SI")->transform(kPositive);
-  cmd->add_option("--eigenvalues", o->eigenvalues, "lowest eigenvalues reported, 1 to 50 (default 6)")
+  cmd->add_option("--eigenvalues", o->eigenvalues,
+                  "lowest eigenvalues reported, 1 to 50 (default 6; with --3d 12, and every unstable one)")
       ->transform(integer_in(1, 50));
+  auto* three_d = cmd->add_flag("--3d", o->three_d,
+                                "one equilibrium in space: its gyroscopic spectrum with the Coriolis force, Krein "
+                                "signatures, negative stiffness in and out of plane, verdict stable, flutter or "
+                                "divergence");
+  cmd->add_option("--damping", o->damping,
+                  "--3d: damping gamma of D = gamma M relative to the rotating frame, 0 to 1000, in sqrt(g/l) "
+                  "(in 1/s with --omega); default 0")
+      ->transform(number_from_to(0.0, 1000.0, "0 to 1000 (sqrt(g/l), or 1/s with --omega)"))
+      ->needs(three_d);
   cmd->add_flag("--pointwise-strain", o->pointwise_strain,
                 "use the plain Green strain with exact integration (locks at high EA; for comparison)");
   auto* json =
-      cmd->add_flag("--json", o->json, "one point: print one JSON object (eigenvalues in g/l, SI under \"si\")");
+      cmd->add_flag("--json", o->json,
+                    "one point: print one JSON object (eigenvalues in g/l, with --3d in sqrt(g/l); SI under \"si\")");
   auto* out = cmd->add_option("--out", o->out, "sweep: output folder, created if needed (default .)");
   // An option of the other form would be silently ignored: refuse it instead.
   exclude_each_other({mode, cmd->get_option("--alpha"), cmd->get_option("--omega"), json},

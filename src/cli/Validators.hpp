@@ -67,6 +67,10 @@ inline CLI::Validator number_at_least(double bound, const std::string& range_tex
 inline CLI::Validator number_in(double low, double high, const std::string& range_text) {
   return detail::number_where([low, high](double v) { return v > low && v <= high; }, range_text);
 }
+// A finite number in the closed interval [low, high].
+inline CLI::Validator number_from_to(double low, double high, const std::string& range_text) {
+  return detail::number_where([low, high](double v) { return v >= low && v <= high; }, range_text);
+}
 
 // An integer from `low` to `high` inclusive.
 inline CLI::Validator integer_in(long long low, long long high) {

@@ -11,6 +11,7 @@
 #include "output/Figure.hpp"
 #include "report/ComparisonReport.hpp"
 #include "report/DiagramReport.hpp"
+#include "report/GyroscopicReport.hpp"
 #include "report/Json.hpp"
 #include "chain/PaperCases.hpp"
 #include "report/SimulationReport.hpp"
@@ -123,6 +124,24 @@ std::string stability_section(const fs::path& out, const shooting::ShootingOptio
          "![unstable eigenvectors](stability/unstable_modes.png)\n\n";
 }
 
+std::string spatial_section(const fs::path& out, const shooting::ShootingOptions& seed) {
+  ancf::AnalysisOptions analysis;
+  analysis.elements = default_elements(kDiagramAlphaMax);
+  analysis.shooting = seed;
+  analysis.validate();
+  const std::vector<GyroscopicCase> cases = analyze_paper_cases_in_space(analysis);
+  write_file_atomically(stage_folder(out, "stability3d") / "paper_cases.csv", gyroscopic_cases_csv(cases));
+  return "## Stability in space (the Coriolis force)\n\nThe paper's two cases on the ANCF cable in space (" +
+         std::to_string(analysis.elements) +
+         " elements), the spectrum of (lambda^2 M + lambda (G + gamma M) + K) x = 0 about the planar equilibrium, "
+         "undamped and with the paper's damping relative to the rotating frame "
+         "([paper_cases.csv](stability3d/paper_cases.csv)). In the plane only the in-plane negative stiffness "
+         "counts (every such direction a divergence); in space the Coriolis force can hold an even number of them "
+         "(gyroscopic stabilization, verdict `stable`) or turn them into flutter, and any damping undoes it "
+         "(Kelvin-Tait-Chetaev: as many unstable eigenvalues as negative stiffness directions).\n\n" +
+         gyroscopic_cases_markdown(cases) + "\n";
+}
+
 std::string simulation_section(const fs::path& out, const shooting::ShootingOptions& options) {
   std::ostringstream md;
   md << "## Dynamics: the paper's Figs. 4 and 5\n\nDamped (gamma = 10 1/s) rotating-frame dynamics of the ANCF "
@@ -160,6 +179,7 @@ std::vector<ReproductionStage> reproduction_stages(const ReproductionSettings& s
       {"bifurcation diagram", [settings](const fs::path& out) { return diagram_section(out, settings.shooting); }},
       {"stability of every branch",
        [settings](const fs::path& out) { return stability_section(out, settings.stability_seed); }},
+      {"stability in space", [settings](const fs::path& out) { return spatial_section(out, settings.stability_seed); }},
       {"simulations of the paper's Figs. 4 and 5",
        [settings](const fs::path& out) { return simulation_section(out, settings.shooting); }},
       {"comparison with data", [settings](const fs::path& out) { return comparison_section(out, settings); }},

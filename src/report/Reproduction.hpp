@@ -1,7 +1,7 @@
 #pragma once
 // The paper end to end into one folder: critical values, the paper's two shapes, the bifurcation diagram,
-// the stability of every branch, the simulations of Figs. 4 and 5 and the comparison with data, each stage
-// a library call that writes its files and returns its section of report.md.
+// the stability of every branch, the paper's cases in space, the simulations of Figs. 4 and 5 and the
+// comparison with data, each stage a library call that writes its files and returns its section of report.md.
 #include <filesystem>
 #include <functional>
 #include <string>

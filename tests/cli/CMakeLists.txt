@@ -29,3 +29,7 @@ if(NOT HELICOSEIR_SANITIZE)
       ${CMAKE_CURRENT_BINARY_DIR}/readme_outputs ${CMAKE_CURRENT_SOURCE_DIR}/golden/readme_outputs.sha256)
   set_tests_properties(cli.readme_outputs_unchanged PROPERTIES TIMEOUT 600)
 endif()
+
+# stability --3d: hostile input, the verdicts of issue 12, the vertical state against the zeros of J0.
+add_test(NAME cli.stability3d COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/stability3d_test.sh $<TARGET_FILE:helicoseir>)
+set_tests_properties(cli.stability3d PROPERTIES TIMEOUT 600)

@@ -1,0 +1,244 @@
+#include "report/GyroscopicReport.hpp"
+
+#include <algorithm>
+#include <complex>
+#include <sstream>
+
+#include "ancf/StabilitySweep.hpp"
+#include "common/Errors.hpp"
+#include "common/Format.hpp"
+
+namespace helicoseir::report {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+// A rate in sqrt(g/l) in 1/s (or rad/s for a frequency).
+double per_second(double rate, const PhysicalScales& scales) { return rate / scales.time_scale(); }
+
+Json flutter_frequency(const gyroscopic::GyroscopicSpectrum& s, double unit) {
+  return s.verdict == gyroscopic::Verdict::Flutter ? Json(round_significant(s.frequency * unit)) : Json();
+}
+
+Json eigenvalue_list(const gyroscopic::GyroscopicSpectrum& s, double unit) {
+  Json list = Json::array();
+  for (const std::complex<double> l : s.eigenvalues) {
+    list.push_back({round_significant(l.real() * unit), round_significant(l.imag() * unit)});
+  }
+  return list;
+}
+
+Json si_json(const GyroscopicPoint& p, const GyroscopicReportSettings& settings) {
+  const PhysicalScales& scales = settings.scales;
+  const double unit = per_second(1.0, scales);
+  Json si;
+  si["omega_rad_s"] = round_significant(scales.omega_from_alpha(p.statics.alpha));
+  si["damping_per_s"] = round_significant(settings.gyroscopic.damping * unit);
+  si["max_real_part_per_s"] = round_significant(p.spectrum.growth_rate * unit);
+  si["flutter_frequency_rad_s"] = flutter_frequency(p.spectrum, unit);
+  si["eigenvalues_per_s"] = eigenvalue_list(p.spectrum, unit);
+  return si;
+}
+
+enum class Values { Left, Right };
+
+// Columns padded to their widest cell, two spaces apart; the first column left-aligned, the others as
+// `values` says (numbers right-aligned, so that their digits line up).
+std::string aligned(const std::vector<std::vector<std::string>>& rows, Values values) {
+  std::vector<std::size_t> width;
+  for (const auto& row : rows) {
+    width.resize(std::max(width.size(), row.size()), 0);
+    for (std::size_t c = 0; c < row.size(); ++c) width[c] = std::max(width[c], row[c].size());
+  }
+  std::ostringstream out;
+  for (const auto& row : rows) {
+    std::string line;
+    for (std::size_t c = 0; c < row.size(); ++c) {
+      const std::string pad(width[c] - row[c].size(), ' ');
+      const bool left = c == 0 || values == Values::Left;
+      line += (c == 0 ? "" : "  ") + (left ? row[c] + pad : pad + row[c]);
+    }
+    line.erase(line.find_last_not_of(' ') + 1);
+    out << line << '\n';
+  }
+  return out.str();
+}
+
+std::string krein_text(int sign) { return sign > 0 ? "+1" : sign < 0 ? "-1" : "0"; }
+
+std::string summary_table(const GyroscopicPoint& p, const GyroscopicReportSettings& settings) {
+  const gyroscopic::GyroscopicSpectrum& s = p.spectrum;
+  const auto with_si = [&](double rate, const std::string& unit) {
+    std::string text = format_number(rate, 6) + " sqrt(g/l)";
+    if (settings.si) text += " = " + format_number(per_second(rate, settings.scales), 6) + " " + unit;
+    return text;
+  };
+  std::vector<std::vector<std::string>> rows = {
+      {"alpha", format_number(p.statics.alpha, 12)},
+      {"mode", std::to_string(p.statics.mode)},
+      {"elements", std::to_string(p.statics.elements) + " (ANCF)"},
+      {"verdict", verdict_name(s.verdict)},
+      {"max real part", with_si(s.growth_rate, "1/s")},
+      {"flutter frequency", s.verdict == gyroscopic::Verdict::Flutter ? with_si(s.frequency, "rad/s") : "-"},
+      {"negative stiffness", std::to_string(s.negative_in_plane) + " in plane, " +
+                                 std::to_string(s.negative_out_of_plane) + " out of plane"},
+      {"unstable eigenvalues", std::to_string(s.unstable_count)},
+      {"damping", with_si(settings.gyroscopic.damping, "1/s")},
+      {"rotation symmetry", s.symmetry_removed ? "removed (fixed angular momentum)" : "none (vertical state)"},
+  };
+  if (settings.si) rows.insert(rows.begin() + 1, {"omega", format_number(settings.scales.omega_from_alpha(p.statics.alpha), 12) + " rad/s"});
+  return aligned(rows, Values::Left);
+}
+
+std::string eigenvalue_table(const GyroscopicPoint& p, const GyroscopicReportSettings& settings) {
+  std::vector<std::vector<std::string>> rows;
+  std::vector<std::string> header = {"k", "Re lambda (sqrt(g/l))", "Im lambda (sqrt(g/l))", "Krein"};
+  if (settings.si) header.insert(header.end(), {"Re (1/s)", "Im (rad/s)"});
+  rows.push_back(header);
+  const auto& values = p.spectrum.eigenvalues;
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    std::vector<std::string> row = {std::to_string(k + 1), format_number(values[k].real(), 9),
+                                    format_number(values[k].imag(), 9), krein_text(p.spectrum.krein[k])};
+    if (settings.si) {
+      row.push_back(format_number(per_second(values[k].real(), settings.scales), 9));
+      row.push_back(format_number(per_second(values[k].imag(), settings.scales), 9));
+    }
+    rows.push_back(row);
+  }
+  return aligned(rows, Values::Right);
+}
+
+// One case's row: the fields of gyroscopic_cases_csv.
+std::vector<std::string> case_fields(const GyroscopicCase& c) {
+  const PhysicalScales scales = chain::kPaperChain.scales();
+  const gyroscopic::GyroscopicSpectrum& s = c.point.spectrum;
+  return {std::to_string(c.paper.mode),
+          format_number(c.paper.alpha()),
+          format_number(c.paper.omega),
+          format_number(c.damping_per_s),
+          verdict_name(s.verdict),
+          format_number(per_second(s.growth_rate, scales)),
+          s.verdict == gyroscopic::Verdict::Flutter ? format_number(per_second(s.frequency, scales)) : "",
+          std::to_string(s.negative_in_plane),
+          std::to_string(s.negative_out_of_plane),
+          std::to_string(s.unstable_count)};
+}
+
+}  // namespace
+
+GyroscopicPoint analyze_gyroscopic_point(double alpha, int mode, const GyroscopicReportSettings& settings) {
+  GyroscopicPoint p{ancf::analyze_mode<3>(alpha, mode, settings.analysis), {}};
+  p.spectrum = gyroscopic::gyroscopic_spectrum(ancf::make_model<3>(alpha, settings.analysis), p.statics.q,
+                                               settings.gyroscopic);
+  return p;
+}
+
+std::string verdict_name(gyroscopic::Verdict verdict) {
+  switch (verdict) {
+    case gyroscopic::Verdict::Stable: return "stable";
+    case gyroscopic::Verdict::Flutter: return "flutter";
+    case gyroscopic::Verdict::Divergence: return "divergence";
+  }
+  return "stable";  // unreachable: every enumerator is handled above
+}
+
+std::string spectrum_failure_text(const gyroscopic::GyroscopicSpectrum& spectrum) {
+  std::string why;
+  switch (spectrum.failure) {
+    case gyroscopic::Failure::NotPlanar: why = "the equilibrium is not planar"; break;
+    case gyroscopic::Failure::StiffnessModes: why = "the stiffness modes of a block were not found"; break;
+    case gyroscopic::Failure::QuadraticSpectrum: why = "the reduced quadratic eigenproblem did not converge"; break;
+    case gyroscopic::Failure::None: why = "the spectrum was not computed"; break;
+  }
+  return spectrum.detail.empty() ? why : why + " (" + spectrum.detail + ")";
+}
+
+std::vector<std::string> gyroscopic_warnings(const GyroscopicPoint& p, const GyroscopicReportSettings& settings) {
+  std::vector<std::string> warnings = p.statics.warnings;
+  const gyroscopic::GyroscopicSpectrum& s = p.spectrum;
+  if (settings.gyroscopic.damping > 0.0 && s.unstable_count != s.negative_stiffness()) {
+    warnings.push_back("with damping " + format_number(settings.gyroscopic.damping, 6) + ", " +
+                       std::to_string(s.unstable_count) + " eigenvalues have a positive real part but the stiffness "
+                       "has " + std::to_string(s.negative_stiffness()) +
+                       " negative directions (Kelvin-Tait-Chetaev: they must be equal); try more --elements");
+  }
+  return warnings;
+}
+
+nlohmann::ordered_json gyroscopic_json(const GyroscopicPoint& p, const GyroscopicReportSettings& settings) {
+  const gyroscopic::GyroscopicSpectrum& s = p.spectrum;
+  Json j;
+  j["alpha"] = round_significant(p.statics.alpha);
+  j["mode"] = p.statics.mode;
+  j["elements"] = p.statics.elements;
+  j["model"] = "ancf";
+  j["verdict"] = verdict_name(s.verdict);
+  j["max_real_part"] = round_significant(s.growth_rate);
+  j["flutter_frequency"] = flutter_frequency(s, 1.0);
+  j["negative_in_plane"] = s.negative_in_plane;
+  j["negative_out_of_plane"] = s.negative_out_of_plane;
+  j["unstable_count"] = s.unstable_count;
+  j["eigenvalues"] = eigenvalue_list(s, 1.0);
+  j["krein"] = s.krein;
+  j["damping"] = round_significant(settings.gyroscopic.damping);
+  j["symmetry_removed"] = s.symmetry_removed;
+  j["warnings"] = gyroscopic_warnings(p, settings);
+  if (settings.si) j["si"] = si_json(p, settings);
+  return j;
+}
+
+std::vector<GyroscopicCase> analyze_paper_cases_in_space(const ancf::AnalysisOptions& analysis) {
+  const PhysicalScales scales = chain::kPaperChain.scales();
+  std::vector<GyroscopicCase> cases;
+  for (const chain::PaperCase& paper : chain::kPaperCases) {
+    for (const double damping_per_s : {0.0, chain::kPaperChain.damping}) {
+      GyroscopicReportSettings settings{.scales = scales, .si = true, .analysis = analysis, .gyroscopic = {}};
+      settings.gyroscopic.damping = damping_per_s * scales.time_scale();
+      GyroscopicCase c{paper, damping_per_s, analyze_gyroscopic_point(paper.alpha(), paper.mode, settings)};
+      if (!c.point.spectrum.converged()) {
+        throw ConvergenceError("the spectrum in space of the paper's form " + std::to_string(paper.mode) +
+                               " failed: " + spectrum_failure_text(c.point.spectrum));
+      }
+      cases.push_back(std::move(c));
+    }
+  }
+  return cases;
+}
+
+std::string gyroscopic_cases_csv(const std::vector<GyroscopicCase>& cases) {
+  std::ostringstream out;
+  out << "mode,alpha,omega_rad_s,damping_per_s,verdict,max_real_part_per_s,flutter_frequency_rad_s,"
+         "negative_in_plane,negative_out_of_plane,unstable_count\n";
+  for (const GyroscopicCase& c : cases) {
+    const std::vector<std::string> fields = case_fields(c);
+    for (std::size_t k = 0; k < fields.size(); ++k) out << (k ? "," : "") << fields[k];
+    out << '\n';
+  }
+  return out.str();
+}
+
+std::string gyroscopic_cases_markdown(const std::vector<GyroscopicCase>& cases) {
+  std::ostringstream out;
+  out << "| form | alpha | omega (rad/s) | damping (1/s) | verdict in space | max Re (1/s) | flutter frequency "
+         "(rad/s) | negative stiffness in plane | out of plane | eigenvalues with Re > 0 |\n"
+         "|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const GyroscopicCase& c : cases) {
+    std::vector<std::string> fields = case_fields(c);
+    fields[1] = format_number(c.paper.alpha(), 6);
+    fields[5] = format_number(per_second(c.point.spectrum.growth_rate, chain::kPaperChain.scales()), 6);
+    if (!fields[6].empty()) fields[6] = format_number(per_second(c.point.spectrum.frequency, chain::kPaperChain.scales()), 6);
+    out << '|';
+    for (const std::string& f : fields) out << ' ' << (f.empty() ? "-" : f) << " |";
+    out << '\n';
+  }
+  return out.str();
+}
+
+std::string gyroscopic_table(const GyroscopicPoint& p, const GyroscopicReportSettings& settings) {
+  return summary_table(p, settings) + "\nEigenvalues lambda of (lambda^2 M + lambda G + K) x = 0, one of each "
+                                      "conjugate pair, smallest modulus first:\n\n" +
+         eigenvalue_table(p, settings);
+}
+
+}  // namespace helicoseir::report

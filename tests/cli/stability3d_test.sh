@@ -1,0 +1,86 @@
+#!/usr/bin/env bash
+# Usage: stability3d_test.sh PATH/TO/helicoseir. `stability --3d` through the binary: hostile input (exit 2
+# naming option, value and range), the verdicts of issue 12, the vertical state's frequencies against the
+# zeros of J0 as tabulated (Abramowitz & Stegun, Table 9.5), SI only with SI input, the table against the JSON.
+# Prints one line per failed check and 'N passed, M failed'.
+set -u
+bin=$1
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+source "$(dirname "$0")/checks.sh"
+
+# Bad input: exit 2, the option, the value and the valid range.
+range="0 to 1000 \(sqrt\(g/l\), or 1/s with --omega\)"
+check "damping empty" 2 "--damping: '' is not a number in decimal notation; valid: $range" -- stability --3d --mode 1 --alpha 5 --damping ''
+check "damping -1" 2 "--damping: -1 is out of range; valid: $range" -- stability --3d --mode 1 --alpha 5 --damping -1
+check "damping 1e309" 2 "--damping: 1e309 is out of range for a double .*; valid: $range" -- stability --3d --mode 1 --alpha 5 --damping 1e309
+check "damping nan" 2 "--damping: 'nan' is not a number in decimal notation" -- stability --3d --mode 1 --alpha 5 --damping nan
+check "damping 1001" 2 "--damping: 1001 is out of range" -- stability --3d --mode 1 --alpha 5 --damping 1001
+check "damping without --3d" 2 "--damping requires --3d" -- stability --mode 1 --alpha 5 --damping 1
+check "3d sweep refused" 2 "--3d takes one equilibrium: give --mode N" -- stability --3d --modes 1-5
+check "3d sweep with out refused" 2 "--3d takes one equilibrium" -- stability --3d --modes 1-5 --out "$work/never"
+expect "3d sweep wrote nothing" test ! -e "$work/never"
+check "3d no rate" 2 "--alpha A" -- stability --3d --mode 1
+check "3d mode absent" 2 "mode 3 does not exist at alpha = 5" -- stability --3d --mode 3 --alpha 5
+check "3d eigenvalues 0" 2 "--eigenvalues: 0 is out of range; valid: an integer from 1 to 50" -- stability --3d --mode 1 --alpha 5 --eigenvalues 0
+check "3d alpha too large" 2 "--alpha: 1e5 is out of range" -- stability --3d --mode 1 --alpha 1e5
+check "3d elements 0" 2 "--elements: 0 is out of range" -- stability --3d --mode 1 --alpha 5 --elements 0
+check "3d and out" 2 "excludes --out" -- stability --3d --mode 1 --alpha 5 --out "$work/x"
+
+json() { "$bin" stability --3d "$@" --json 2>/dev/null; }
+holds() { jq -e "$@" >/dev/null; }  # holds FILTER FILE: the JSON in FILE satisfies FILTER
+
+# The vertical state below alpha_1 = 1.446: every eigenvalue on the axis, the rotating-frame frequencies
+# |W_k - omega| and W_k + omega, W_k = j0k / 2 (sqrt(g/l)), to 1e-3 on the default mesh.
+json --alpha 1 --mode 0 --eigenvalues 16 >"$work/vertical.json"
+expect "vertical json parses" holds . "$work/vertical.json"
+expect "vertical stable" test "$(jq -r .verdict "$work/vertical.json")" = stable
+expect "vertical on the axis" test "$(jq '[.eigenvalues[][0] | select(. != 0)] | length' "$work/vertical.json")" = 0
+expect "vertical no symmetry removed" test "$(jq .symmetry_removed "$work/vertical.json")" = false
+for j0 in 2.404825557695773 5.520078110286311 8.653727912911012; do
+  for f in "$(awk -v z=$j0 'BEGIN { d = z / 2 - 1; print (d < 0 ? -d : d) }')" "$(awk -v z=$j0 'BEGIN { print z / 2 + 1 }')"; do
+    expect "vertical frequency $f (j0 = $j0)" holds --argjson f "$f" \
+      '[.eigenvalues[][1] | select(. - $f < 1e-3 and $f - . < 1e-3)] | length == 1' "$work/vertical.json"
+  done
+done
+
+# Mode 1 is stable, damped or not.
+expect "mode 1 stable" test "$(json --alpha 10 --mode 1 | jq -r .verdict)" = stable
+expect "mode 1 stable damped" test "$(json --alpha 10 --mode 1 --damping 0.5 | jq -r '[.verdict, .unstable_count] | join(" ")')" = "stable 0"
+
+# Mode 2 at alpha = 20 flutters: one complex quadruple, a frequency, the most unstable eigenvalue listed.
+json --alpha 20 --mode 2 >"$work/flutter.json"
+expect "mode 2 alpha 20 flutter" test "$(jq -r .verdict "$work/flutter.json")" = flutter
+expect "flutter growth and frequency" holds '.max_real_part > 0 and .flutter_frequency > 0 and .unstable_count == 2' "$work/flutter.json"
+expect "flutter eigenvalue listed" holds '. as $j | [.eigenvalues[] | select(.[0] == $j.max_real_part and .[1] == $j.flutter_frequency)] | length == 1' "$work/flutter.json"
+expect "flutter keys" test "$(jq -r 'keys_unsorted | join(",")' "$work/flutter.json")" = \
+  "alpha,mode,elements,model,verdict,max_real_part,flutter_frequency,negative_in_plane,negative_out_of_plane,unstable_count,eigenvalues,krein,damping,symmetry_removed,warnings"
+expect "krein per eigenvalue" holds '(.krein | length) == (.eigenvalues | length)' "$work/flutter.json"
+
+# Kelvin-Tait-Chetaev: damped, as many unstable eigenvalues as negative stiffness directions (form 3 of the
+# paper: two in plane, two out of plane).
+expect "KTC form 3 damped" test "$(json --omega 20 --mode 3 --damping 1 | jq -r '[.negative_in_plane, .negative_out_of_plane, .unstable_count] | join(" ")')" = "2 2 4"
+
+# SI only with SI input; the damping is then in 1/s: 1 1/s on l = 1 m, g = 9.81 is 1 / sqrt(9.81) sqrt(g/l).
+json --omega 12 --mode 2 --damping 1 >"$work/si.json"
+expect "si with omega" holds '.si.omega_rad_s == 12 and .si.damping_per_s == 1' "$work/si.json"
+expect "si damping dimensionless" holds '(.damping - 1 / (9.81 | sqrt)) | fabs < 1e-14' "$work/si.json"
+expect "no si with alpha" holds 'has("si") | not' "$work/flutter.json"
+
+# The text form is a table with the JSON's numbers (to the 9 digits it prints), not key = value lines.
+"$bin" stability --3d --alpha 20 --mode 2 >"$work/flutter.txt" 2>/dev/null
+expect "table not key = value" test -z "$(grep -E '^[a-z_]+ = ' "$work/flutter.txt")"
+expect "table verdict" grep -qE '^verdict +flutter$' "$work/flutter.txt"
+expect "table eigenvalues are the json's" awk -v json="$(jq -r '.eigenvalues[] | "\(.[0]) \(.[1])"' "$work/flutter.json" | tr '\n' ';')" '
+  function off(a, b) { return (a - b) ^ 2 > (1e-8 * (1 + (a < 0 ? -a : a))) ^ 2 }  # 9 digits printed
+  BEGIN { n = split(json, pairs, ";") - 1 }
+  $1 ~ /^[0-9]+$/ && NF == 4 { k = $1; split(pairs[k], v, " "); rows++
+    if (off(v[1], $2) || off(v[2], $3)) bad++ }
+  END { exit !(rows == n && n > 0 && bad == 0) }' "$work/flutter.txt"
+
+# Same inputs, same bytes.
+json --alpha 20 --mode 2 >"$work/again.json"
+expect "json byte-identical" cmp -s "$work/flutter.json" "$work/again.json"
+
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]

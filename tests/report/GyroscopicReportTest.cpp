@@ -1,0 +1,163 @@
+// The report of one equilibrium in space (stability --3d): its numbers are the library's, the vertical
+// state's frequencies are the continuum's (Bessel zeros from GSL, not from the tool), the verdicts of issue 12
+// (mode 1 stable, mode 2 flutter at alpha = 20, Kelvin-Tait-Chetaev with damping), SI only with SI input, and
+// the table is aligned.
+#include "report/GyroscopicReport.hpp"
+
+#include <gtest/gtest.h>
+#include <gsl/gsl_sf_bessel.h>
+
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "shooting/ShootingSolver.hpp"
+
+namespace helicoseir::report {
+namespace {
+
+GyroscopicReportSettings settings_with(double damping = 0.0, bool si = false) {
+  GyroscopicReportSettings s;
+  s.si = si;
+  s.gyroscopic.damping = damping;
+  return s;
+}
+
+// Of the listed eigenvalues, the distance of the nearest imaginary part to `frequency`.
+double nearest_imaginary(const nlohmann::ordered_json& eigenvalues, double frequency) {
+  double error = INFINITY;
+  for (const auto& l : eigenvalues) error = std::min(error, std::abs(l[1].get<double>() - frequency));
+  return error;
+}
+
+// Below alpha_1 the vertical state turns at the rotating-frame frequencies |W_k - omega| and W_k + omega,
+// W_k = (j0k / 2) sqrt(g/l): on the default mesh (64 elements) to 1e-3, every eigenvalue on the axis.
+TEST(GyroscopicReport, VerticalStateHasTheBesselFrequencies) {
+  const double alpha = 1.0, omega = std::sqrt(alpha);
+  GyroscopicReportSettings s = settings_with();
+  s.gyroscopic.eigenvalues = 16;
+  const nlohmann::ordered_json j = gyroscopic_json(analyze_gyroscopic_point(alpha, 0, s), s);
+  EXPECT_EQ(j["verdict"], "stable");
+  EXPECT_EQ(j["max_real_part"], 0.0);
+  EXPECT_TRUE(j["flutter_frequency"].is_null());
+  EXPECT_EQ(j["symmetry_removed"], false);
+  EXPECT_EQ(j["negative_in_plane"], 0);
+  EXPECT_EQ(j["negative_out_of_plane"], 0);
+  for (const auto& l : j["eigenvalues"]) EXPECT_EQ(l[0].get<double>(), 0.0) << l;
+  for (const int k : j["krein"]) EXPECT_NE(k, 0);
+  for (int k = 1; k <= 3; ++k) {
+    const double w = gsl_sf_bessel_zero_J0(k) / 2.0;
+    EXPECT_LT(nearest_imaginary(j["eigenvalues"], std::abs(w - omega)), 1e-3) << "k = " << k;
+    EXPECT_LT(nearest_imaginary(j["eigenvalues"], w + omega), 1e-3) << "k = " << k;
+  }
+}
+
+// The JSON holds the library's spectrum of the same equilibrium, found here the way the library's own tests
+// find it (shooting seed, the cable in space, its statics), rounded only to 15 digits.
+TEST(GyroscopicReport, JsonIsTheLibrarySpectrum) {
+  const double alpha = 14.6789;
+  const GyroscopicReportSettings s = settings_with();
+  const nlohmann::ordered_json j = gyroscopic_json(analyze_gyroscopic_point(alpha, 2, s), s);
+
+  const shooting::Equilibrium e = shooting::ShootingSolver().solve(alpha, 2);
+  const auto model = ancf::make_model<3>(alpha, s.analysis);
+  const gyroscopic::GyroscopicSpectrum library =
+      gyroscopic::gyroscopic_spectrum(model, ancf::analyze_equilibrium(model, e, s.analysis).q, s.gyroscopic);
+  ASSERT_TRUE(library.converged());
+  ASSERT_EQ(j["eigenvalues"].size(), library.eigenvalues.size());
+  for (std::size_t k = 0; k < library.eigenvalues.size(); ++k) {
+    const double scale = std::abs(library.eigenvalues[k]);
+    EXPECT_NEAR(j["eigenvalues"][k][0].get<double>(), library.eigenvalues[k].real(), 1e-9 * scale) << k;
+    EXPECT_NEAR(j["eigenvalues"][k][1].get<double>(), library.eigenvalues[k].imag(), 1e-9 * scale) << k;
+    EXPECT_EQ(j["krein"][k], library.krein[k]) << k;
+  }
+  EXPECT_EQ(j["negative_in_plane"], 1);
+  EXPECT_EQ(j["negative_out_of_plane"], 1);
+  EXPECT_EQ(j["unstable_count"], library.unstable_count);
+  EXPECT_EQ(j["verdict"], verdict_name(library.verdict));
+  EXPECT_EQ(j["symmetry_removed"], true);
+  EXPECT_FALSE(j.contains("si"));
+}
+
+// Mode 1 has no negative stiffness: stable with or without damping (damped, every eigenvalue decays).
+TEST(GyroscopicReport, ModeOneIsStable) {
+  for (const double damping : {0.0, 0.5}) {
+    const GyroscopicReportSettings s = settings_with(damping);
+    const nlohmann::ordered_json j = gyroscopic_json(analyze_gyroscopic_point(10.0, 1, s), s);
+    EXPECT_EQ(j["verdict"], "stable") << damping;
+    EXPECT_EQ(j["unstable_count"], 0) << damping;
+    EXPECT_EQ(j["max_real_part"], 0.0) << damping;
+    if (damping > 0.0) {
+      for (const auto& l : j["eigenvalues"]) EXPECT_LT(l[0].get<double>(), 0.0) << l;
+    }
+  }
+}
+
+// Issue 12: mode 2 flutters at alpha = 20 (a complex quadruple); the frequency is that of the most unstable
+// eigenvalue, which is among the listed ones, and it is off the axis (Krein 0).
+TEST(GyroscopicReport, ModeTwoFluttersAtAlphaTwenty) {
+  const GyroscopicReportSettings s = settings_with();
+  const GyroscopicPoint p = analyze_gyroscopic_point(20.0, 2, s);
+  const nlohmann::ordered_json j = gyroscopic_json(p, s);
+  EXPECT_EQ(j["verdict"], "flutter");
+  EXPECT_GT(j["max_real_part"].get<double>(), 0.0);
+  ASSERT_FALSE(j["flutter_frequency"].is_null());
+  EXPECT_EQ(j["unstable_count"], 2);  // one quadruple: two eigenvalues with Re > 0
+  bool listed = false;
+  for (std::size_t k = 0; k < j["eigenvalues"].size(); ++k) {
+    const auto& l = j["eigenvalues"][k];
+    if (l[0] == j["max_real_part"] && l[1] == j["flutter_frequency"]) {
+      listed = true;
+      EXPECT_EQ(j["krein"][k], 0);
+    }
+  }
+  EXPECT_TRUE(listed);
+}
+
+// Kelvin-Tait-Chetaev: with D = gamma M the eigenvalues with Re > 0 are as many as the negative stiffness
+// directions (mode 3: two in plane, two out of plane), and no warning says otherwise.
+TEST(GyroscopicReport, DampingGivesTheNegativeStiffnessCount) {
+  const GyroscopicReportSettings s = settings_with(0.2);
+  const nlohmann::ordered_json j = gyroscopic_json(analyze_gyroscopic_point(40.7747, 3, s), s);
+  EXPECT_EQ(j["negative_in_plane"], 2);
+  EXPECT_EQ(j["negative_out_of_plane"], 2);
+  EXPECT_EQ(j["unstable_count"], 4);
+  EXPECT_NE(j["verdict"], "stable");
+  EXPECT_TRUE(j["warnings"].empty()) << j["warnings"];
+  EXPECT_EQ(j["damping"], 0.2);
+}
+
+// SI values only with SI input: rates times sqrt(g/l) in 1/s.
+TEST(GyroscopicReport, SiRatesWithSiInput) {
+  GyroscopicReportSettings s = settings_with(0.0, true);
+  s.scales = {.length = 2.0, .gravity = 9.81};
+  const nlohmann::ordered_json j = gyroscopic_json(analyze_gyroscopic_point(20.0, 2, s), s);
+  const double unit = std::sqrt(9.81 / 2.0);
+  ASSERT_TRUE(j.contains("si"));
+  EXPECT_NEAR(j["si"]["omega_rad_s"].get<double>(), std::sqrt(20.0) * unit, 1e-12);
+  EXPECT_NEAR(j["si"]["max_real_part_per_s"].get<double>(), j["max_real_part"].get<double>() * unit, 1e-12);
+  EXPECT_NEAR(j["si"]["flutter_frequency_rad_s"].get<double>(), j["flutter_frequency"].get<double>() * unit, 1e-12);
+  EXPECT_EQ(j["si"]["eigenvalues_per_s"].size(), j["eigenvalues"].size());
+}
+
+// The text form: one row per listed eigenvalue under a header, every row's columns ending where the
+// header's do (right-aligned numbers), no key = value lines.
+TEST(GyroscopicReport, TableIsAligned) {
+  const GyroscopicReportSettings s = settings_with();
+  const GyroscopicPoint p = analyze_gyroscopic_point(20.0, 2, s);
+  const std::string table = gyroscopic_table(p, s);
+  EXPECT_EQ(table.substr(0, table.find("\nEigenvalues")).find(" = "), std::string::npos);  // no SI: no "x = y 1/s"
+  std::istringstream in(table.substr(table.find("\nk ") + 1));
+  std::string header;
+  std::getline(in, header);
+  std::size_t rows = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++rows;
+    EXPECT_EQ(line.size(), header.size()) << line;
+  }
+  EXPECT_EQ(rows, p.spectrum.eigenvalues.size());
+}
+
+}  // namespace
+}  // namespace helicoseir::report
