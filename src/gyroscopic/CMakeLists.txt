@@ -1,4 +1,4 @@
 helicoseir_add_stage(gyroscopic
-  SOURCES GyroscopicSpectrum.cpp QuadraticEigen.cpp ReducedSystem.cpp
-  DEPENDS common ancf
+  SOURCES GyroscopicSpectrum.cpp GyroscopicState.cpp QuadraticEigen.cpp ReducedSystem.cpp
+  DEPENDS common shooting ancf
   LIBRARIES Eigen3::Eigen)

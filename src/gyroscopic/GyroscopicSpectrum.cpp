@@ -56,8 +56,24 @@ void take_stability(const Eigenpairs& e, GyroscopicSpectrum& out) {
   out.frequency = std::abs(most->imag());
 }
 
+// The reduced eigenvector (y; a) as x = W y + a g_hat, scaled to x^H M x = 1 with its largest component
+// real positive: a normalization that does not depend on the eigen-solver's arbitrary phase.
+Eigen::VectorXcd full_vector(const ReducedSystem& r, const Eigen::SparseMatrix<double>& mass,
+                             const Eigen::VectorXcd& reduced) {
+  Eigen::VectorXcd x = r.basis * reduced.head(r.size());
+  if (r.symmetry_removed) x += reduced[r.size()] * r.symmetry_direction;
+  Eigen::Index largest = 0;
+  x.cwiseAbs().maxCoeff(&largest);
+  const Complex phase = std::abs(x[largest]) > 0.0 ? std::conj(x[largest]) / std::abs(x[largest]) : Complex(1.0);
+  const double norm = std::sqrt(x.dot(mass * x).real());
+  x *= phase / norm;
+  x[largest] = std::abs(x[largest]);  // real to the last bit, not to the round-off of the product
+  return x;
+}
+
 // One of each conjugate pair, by modulus; the first `count`, and further ones while any unstable is left.
-void take_listing(const Eigenpairs& e, int count, GyroscopicSpectrum& out) {
+// Returns the listed values' indices in `e`.
+std::vector<std::size_t> take_listing(const Eigenpairs& e, int count, GyroscopicSpectrum& out) {
   std::vector<std::size_t> upper;
   for (std::size_t j = 0; j < e.values.size(); ++j) {
     if (e.values[j].imag() >= 0.0) upper.push_back(j);
@@ -75,6 +91,17 @@ void take_listing(const Eigenpairs& e, int count, GyroscopicSpectrum& out) {
     out.eigenvalues.push_back(e.values[upper[k]]);
     out.krein.push_back(e.krein[upper[k]]);
   }
+  upper.resize(listed);
+  return upper;
+}
+
+void take_vectors(const ReducedSystem& r, const Eigen::SparseMatrix<double>& mass, const Eigenpairs& e,
+                  const std::vector<std::size_t>& listed, GyroscopicSpectrum& out) {
+  out.eigenvectors.resize(mass.rows(), static_cast<Eigen::Index>(listed.size()));
+  for (std::size_t k = 0; k < listed.size(); ++k) {
+    out.eigenvectors.col(static_cast<Eigen::Index>(k)) =
+        full_vector(r, mass, e.vectors.col(static_cast<Eigen::Index>(listed[k])));
+  }
 }
 
 GyroscopicSpectrum spectrum_of(const Linearization& linearization, const GyroscopicOptions& options) {
@@ -84,13 +111,14 @@ GyroscopicSpectrum spectrum_of(const Linearization& linearization, const Gyrosco
   basis.eigen_solver = options.eigen_solver;
   const ReducedSystem reduced = reduce(linearization, basis);
   if (!reduced.converged) return failed(Failure::StiffnessModes, reduced.failure);
-  const Eigenpairs pairs = quadratic_eigenvalues(reduced, options.damping);
+  const Eigenpairs pairs = quadratic_eigenvalues(reduced, options.damping, options.eigenvectors);
   if (!pairs.converged) return failed(Failure::QuadraticSpectrum, "the dense eigen-solver of the reduced problem did not converge");
   GyroscopicSpectrum out;
   out.status = Status::Converged;
   take_stiffness(reduced, out);
   take_stability(pairs, out);
-  take_listing(pairs, options.eigenvalues, out);
+  const std::vector<std::size_t> listed = take_listing(pairs, options.eigenvalues, out);
+  if (options.eigenvectors) take_vectors(reduced, linearization.mass, pairs, listed, out);
   return out;
 }
 

@@ -32,6 +32,7 @@ struct GyroscopicOptions {
   Method method = Method::Projection;
   int basis_modes = 40;        // stiffness modes per block for Method::Projection
   int eigenvalues = 12;        // listed at least (every one with positive real part is listed too)
+  bool eigenvectors = false;   // also each listed eigenvalue's eigenvector (GyroscopicSpectrum::eigenvectors)
   ancf::StabilityOptions eigen_solver;  // Spectra's tolerance and restarts for the stiffness modes
 
   void validate() const;       // InputError for a negative or non-finite damping or counts below 1
@@ -59,6 +60,10 @@ struct GyroscopicSpectrum {
   // them and every one with positive real part.
   std::vector<std::complex<double>> eigenvalues;
   std::vector<int> krein;                        // per listed eigenvalue: +1, -1 on the axis, 0 off it
+  // With options.eigenvectors: column j is the eigenvector x of eigenvalues[j] in the model's full
+  // coordinates (dof rows), x^H M x = 1, its largest |component| (the first, if several) real positive.
+  // A Ritz vector of the projection: its residual against the full matrices is the projection's error.
+  Eigen::MatrixXcd eigenvectors;
   int unstable_count = 0;                        // eigenvalues with Re > 0 in the whole spectrum (pairs count 2)
   double max_real_part = 0.0;                    // over the whole spectrum, the symmetry excluded
   Verdict verdict = Verdict::Stable;

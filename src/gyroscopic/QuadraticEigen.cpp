@@ -12,9 +12,15 @@ using Complex = std::complex<double>;
 int sign(double v) { return v > 0.0 ? 1 : (v < 0.0 ? -1 : 0); }
 
 // Undamped without G: lambda^2 = -mu for each diagonal stiffness mu; an oscillation's energy is 2 mu > 0.
-Eigenpairs stiffness_only(const ReducedSystem& s) {
+Eigenpairs stiffness_only(const ReducedSystem& s, bool vectors) {
   Eigenpairs out;
+  // Each mode is its own eigenvector; the symmetry's share is zero, since h = W^T G g_hat vanishes with G.
+  if (vectors) out.vectors = Eigen::MatrixXcd::Zero(s.size() + (s.symmetry_removed ? 1 : 0), 2 * s.size());
   for (double mu : s.stiffness) {
+    if (vectors) {
+      const Eigen::Index mode = static_cast<Eigen::Index>(out.values.size()) / 2;
+      out.vectors(mode, 2 * mode) = out.vectors(mode, 2 * mode + 1) = 1.0;
+    }
     const double root = std::sqrt(std::abs(mu));
     const bool oscillation = mu >= 0.0;
     for (double side : {1.0, -1.0}) {
@@ -78,7 +84,24 @@ std::vector<Complex> hamiltonian_symmetrized(const Eigen::VectorXcd& l) {
   return out;
 }
 
-Eigenpairs gyroscopic(const ReducedSystem& s) {
+// The reduced eigenvectors (y; a) from the companion's (d y, y', ...): the symmetry's share a from b = lambda a,
+// with b the third block of the damped companion or, undamped, h^T y (zero angular momentum, see
+// ReducedSystem.hpp). A zero eigenvalue (only at a bifurcation point) has no share.
+Eigen::MatrixXcd reduced_vectors(const ReducedSystem& s, const Eigen::MatrixXcd& companion_vectors,
+                                 const Eigen::VectorXcd& values, const Eigen::VectorXd& d, bool damped_form) {
+  const Eigen::Index m = s.size();
+  const Eigen::Index extra = s.symmetry_removed ? 1 : 0;
+  Eigen::MatrixXcd out(m + extra, values.size());
+  out.topRows(m) = d.cwiseInverse().asDiagonal() * companion_vectors.topRows(m);
+  if (extra == 0) return out;
+  for (Eigen::Index j = 0; j < values.size(); ++j) {
+    const Complex b = damped_form ? companion_vectors(2 * m, j) : Complex(s.coupling.dot(out.col(j).head(m)));
+    out(m, j) = values[j] == 0.0 ? Complex(0.0) : b / values[j];
+  }
+  return out;
+}
+
+Eigenpairs gyroscopic(const ReducedSystem& s, bool vectors) {
   const Eigen::MatrixXd k = amended_stiffness(s);
   const Eigen::VectorXd d = displacement_scale(k);
   const Eigen::EigenSolver<Eigen::MatrixXd> eigen(undamped_companion(k, s.gyroscopic, d));
@@ -95,26 +118,28 @@ Eigenpairs gyroscopic(const ReducedSystem& s) {
     const double w = out.values[j].imag();
     out.krein.push_back(sign((y.adjoint() * k * y).real()(0) + w * w * y.squaredNorm()));
   }
+  if (vectors) out.vectors = reduced_vectors(s, eigen.eigenvectors(), eigen.eigenvalues(), d, false);
   out.converged = true;
   return out;
 }
 
-Eigenpairs damped(const ReducedSystem& s, double gamma) {
-  const Eigen::EigenSolver<Eigen::MatrixXd> eigen(damped_companion(s, gamma), false);
+Eigenpairs damped(const ReducedSystem& s, double gamma, bool vectors) {
+  const Eigen::EigenSolver<Eigen::MatrixXd> eigen(damped_companion(s, gamma), vectors);
   Eigenpairs out;
   if (eigen.info() != Eigen::Success) return out;
   const Eigen::VectorXcd l = eigen.eigenvalues();
   out.values.assign(l.data(), l.data() + l.size());
   out.krein.assign(out.values.size(), 0);
+  if (vectors) out.vectors = reduced_vectors(s, eigen.eigenvectors(), l, displacement_scale(s.coupled_stiffness), true);
   out.converged = true;
   return out;
 }
 
 }  // namespace
 
-Eigenpairs quadratic_eigenvalues(const ReducedSystem& system, double gamma) {
-  if (gamma > 0.0) return damped(system, gamma);
-  return system.gyroscopic.isZero(0.0) ? stiffness_only(system) : gyroscopic(system);
+Eigenpairs quadratic_eigenvalues(const ReducedSystem& system, double gamma, bool vectors) {
+  if (gamma > 0.0) return damped(system, gamma, vectors);
+  return system.gyroscopic.isZero(0.0) ? stiffness_only(system, vectors) : gyroscopic(system, vectors);
 }
 
 }  // namespace helicoseir::gyroscopic

@@ -30,10 +30,13 @@ struct Eigenpairs {
   bool converged = false;
   std::vector<std::complex<double>> values;  // the whole spectrum (conjugates included), unsorted
   std::vector<int> krein;                    // per value: +1, -1, or 0 off the axis
+  // Per value, when asked: its eigenvector in the reduced coordinates, y (the basis W) and, when a
+  // symmetry is removed, a last row a (the share of g_hat), unnormalized.
+  Eigen::MatrixXcd vectors;
 };
 
 // gamma: the damping D = gamma M. A system with G = 0 (exactly: the Coriolis force left out, or omega = 0)
-// takes the lambda^2 = -mu route.
-Eigenpairs quadratic_eigenvalues(const ReducedSystem& system, double gamma);
+// takes the lambda^2 = -mu route. `vectors`: fill Eigenpairs::vectors.
+Eigenpairs quadratic_eigenvalues(const ReducedSystem& system, double gamma, bool vectors = false);
 
 }  // namespace helicoseir::gyroscopic

@@ -204,7 +204,10 @@ ReducedSystem reduce_or_throw(const Linearization& lin, const BasisOptions& opti
   r.coupled_stiffness.diagonal() = r.stiffness;  // the eigen-solver's values (modal_basis)
   r.gyroscopic = r.basis.transpose() * (lin.gyroscopic * r.basis);
   r.gyroscopic = 0.5 * (r.gyroscopic - r.gyroscopic.transpose()).eval();
-  if (r.symmetry_removed) r.coupling = r.basis.transpose() * (lin.gyroscopic * g_hat);
+  if (r.symmetry_removed) {
+    r.coupling = r.basis.transpose() * (lin.gyroscopic * g_hat);
+    r.symmetry_direction = g_hat;
+  }
   r.converged = true;
   return r;
 }

@@ -62,6 +62,7 @@ struct ReducedSystem {
   Eigen::MatrixXd coupled_stiffness;   // Kh = W^T K W: diagonal up to the modes' residuals against the static correction
   Eigen::MatrixXd gyroscopic;          // Gh = W^T G W
   Eigen::VectorXd coupling;            // h = W^T G g_hat (empty when no symmetry is removed)
+  Eigen::VectorXd symmetry_direction;  // g_hat = g / |g|_M (empty when no symmetry is removed)
   int in_plane_size = 0;               // the first in_plane_size columns of W are in plane
   bool symmetry_removed = false;
   double symmetry_residual = 0.0;      // |K g_hat| / |M g_hat|: the rate the reduction takes to be zero

@@ -1,1 +1,1 @@
-helicoseir_add_test(test_gyroscopic GyroscopicSpectrumTest.cpp)
+helicoseir_add_test(test_gyroscopic GyroscopicSpectrumTest.cpp GyroscopicStateTest.cpp)

@@ -1,0 +1,55 @@
+#include "gyroscopic/GyroscopicState.hpp"
+
+#include "ancf/StabilitySweep.hpp"
+#include "common/Errors.hpp"
+#include "shooting/ContinuumReference.hpp"
+
+namespace helicoseir::gyroscopic {
+
+namespace {
+
+GyroscopicState& failed(GyroscopicState& state, StateFailure why, std::string detail) {
+  state.failure = why;
+  state.detail = std::move(detail);
+  return state;
+}
+
+}  // namespace
+
+Eigen::VectorXd embedded_in_space(const Eigen::VectorXd& planar) {
+  const Eigen::Index points = planar.size() / 2;
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(3 * points);
+  for (Eigen::Index i = 0; i < points; ++i) q.segment<2>(3 * i) = planar.segment<2>(2 * i);
+  return q;
+}
+
+GyroscopicState analyze_state(const ancf::AnalysisOptions& analysis, double alpha, int mode,
+                              const GyroscopicOptions& options) {
+  analysis.validate();
+  options.validate();
+  if (!(alpha > 0.0)) throw InputError("alpha = " + std::to_string(alpha) + " is out of range: use alpha > 0");
+  if (mode < 0) throw InputError("mode = " + std::to_string(mode) + " is out of range: use 0 (vertical) or n >= 1");
+  GyroscopicState state;
+  state.alpha = alpha;
+  state.mode = mode;
+  state.elements = analysis.elements;
+  if (mode > 0 && !shooting::ContinuumReference().mode_exists(mode, alpha)) {
+    return failed(state, StateFailure::ModeAbsent,
+                  "mode " + std::to_string(mode) + " does not exist at alpha = " + std::to_string(alpha));
+  }
+  try {
+    state.planar = ancf::analyze_mode<2>(alpha, mode, analysis);
+  } catch (const ancf::DiscreteModeAbsent& e) {
+    return failed(state, StateFailure::ModeAbsent, e.what());
+  } catch (const ConvergenceError& e) {
+    return failed(state, StateFailure::Statics, e.what());
+  }
+  state.q = embedded_in_space(state.planar.q);
+  const ancf::CableModel<3> model = ancf::make_model<3>(alpha, analysis);
+  state.spectrum = gyroscopic_spectrum(model, state.q, options);
+  if (!state.spectrum.converged()) return failed(state, StateFailure::Spectrum, state.spectrum.detail);
+  state.status = Status::Converged;
+  return state;
+}
+
+}  // namespace helicoseir::gyroscopic

@@ -1,0 +1,47 @@
+#pragma once
+// One state of the chain in space, from alpha and a mode to its gyroscopic verdict: the one entry point the
+// command line, the Python module and the sweep share.
+//
+// The relative equilibria are planar, so the statics are the planar ones (ancf::analyze_mode<2>, with its
+// start near the branch point and its continuation along the branch where a direct start fails); the
+// planar equilibrium is then embedded at z = 0 in CableModel<3>, whose K, M and G give the spectrum.
+#include <string>
+
+#include <Eigen/Core>
+
+#include "ancf/EquilibriumStability.hpp"
+#include "gyroscopic/GyroscopicSpectrum.hpp"
+
+namespace helicoseir::gyroscopic {
+
+enum class StateFailure {
+  None,
+  ModeAbsent,  // mode n does not exist at alpha (alpha <= alpha_n, or below the mesh's alpha_n^h)
+  Statics,     // the planar statics (shooting seed or Newton) did not converge
+  Spectrum,    // the gyroscopic spectrum failed (spectrum.failure says where)
+};
+
+struct GyroscopicState {
+  Status status = Status::Failed;
+  StateFailure failure = StateFailure::None;
+  std::string detail;                  // for people: the failed solver's message
+  double alpha = 0.0;
+  int mode = 0;                        // 0: the vertical state
+  int elements = 0;
+  ancf::EquilibriumStability planar;   // the planar statics and their spectrum (y_free, warnings, q in 2D)
+  Eigen::VectorXd q;                   // the planar equilibrium in CableModel<3>'s coordinates (z = 0)
+  GyroscopicSpectrum spectrum;
+
+  bool converged() const { return status == Status::Converged; }
+};
+
+// The state of `mode` at alpha on the mesh of `analysis` (elements, stiffnesses, statics options) with the
+// spectrum of `options`. Failures are in the result; throws InputError for invalid options or alpha <= 0.
+GyroscopicState analyze_state(const ancf::AnalysisOptions& analysis, double alpha, int mode,
+                              const GyroscopicOptions& options);
+
+// A planar model's coordinates, in (x, y) pairs, as those of the same chain in space, in (x, y, z)
+// triples, with z = 0.
+Eigen::VectorXd embedded_in_space(const Eigen::VectorXd& planar);
+
+}  // namespace helicoseir::gyroscopic
