@@ -38,6 +38,7 @@ struct StabilityOptions {
   std::optional<int> eigenvalues;    // listed: default 6 in the plane, 12 in space
   bool three_d = false;              // the chain in space: the gyroscopic spectrum of the planar equilibrium
   double damping = 0.0;              // --3d: gamma of D = gamma M, in sqrt(g/l), or 1/s with --omega
+  std::string eigenvectors;          // --3d: the listed eigenvectors' shapes as CSV into this file
   double accuracy = ancf::seed_shooting_options().accuracy;  // of the shooting seed's y_free
   bool pointwise_strain = false;     // the locking-prone plain Green strain, for comparison
   bool json = false;
@@ -87,14 +88,12 @@ int run_point_in_space(const StabilityOptions& o) {
   settings.gyroscopic.damping = settings.si ? o.damping * o.input.scales.time_scale() : o.damping;
   settings.gyroscopic.eigenvalues = o.eigenvalues.value_or(settings.gyroscopic.eigenvalues);
   settings.gyroscopic.validate();
-  const report::GyroscopicPoint p = report::analyze_gyroscopic_point(o.input.resolved_alpha(), *o.mode, settings);
-  refuse_locking(o, p.statics);
-  if (!p.spectrum.converged()) {
-    throw ConvergenceError("the spectrum in space of mode " + std::to_string(*o.mode) + " at alpha = " +
-                           format_number(p.statics.alpha, 6) + " failed: " + report::spectrum_failure_text(p.spectrum) +
-                           "; other --elements may help");
-  }
+  settings.gyroscopic.eigenvectors = !o.eigenvectors.empty();
+  if (!o.eigenvectors.empty()) ensure_writable_file(o.eigenvectors);
+  const gyroscopic::GyroscopicState p = report::analyze_gyroscopic_point(o.input.resolved_alpha(), *o.mode, settings);
+  refuse_locking(o, p.planar);
   print_warnings(report::gyroscopic_warnings(p, settings));
+  if (!o.eigenvectors.empty()) write_file_atomically(o.eigenvectors, report::eigenvector_csv(p, settings));
   std::cout << (o.json ? report::dump(report::gyroscopic_json(p, settings)) : report::gyroscopic_table(p, settings));
   return 0;
 }
@@ -190,6 +189,10 @@ void register_stability(CLI::App& app, Action& action) {
                   "--3d: damping gamma of D = gamma M relative to the rotating frame, 0 to 1000, in sqrt(g/l) "
                   "(in 1/s with --omega); default 0")
       ->transform(number_from_to(0.0, 1000.0, "0 to 1000 (sqrt(g/l), or 1/s with --omega)"))
+      ->needs(three_d);
+  cmd->add_option("--eigenvectors", o->eigenvectors,
+                  "--3d: write the listed eigenvectors as CSV: k,re_lambda,im_lambda,s,x,y,z,dx_re,dy_re,dz_re,dx_im,"
+                  "dy_im,dz_im per node (mass-normalized, see README)")
       ->needs(three_d);
   cmd->add_flag("--pointwise-strain", o->pointwise_strain,
                 "use the plain Green strain with exact integration (locks at high EA; for comparison)");

@@ -4,9 +4,9 @@
 #include <complex>
 #include <sstream>
 
-#include "ancf/StabilitySweep.hpp"
 #include "common/Errors.hpp"
 #include "common/Format.hpp"
+#include "shooting/ContinuumReference.hpp"
 
 namespace helicoseir::report {
 
@@ -29,11 +29,11 @@ Json eigenvalue_list(const gyroscopic::GyroscopicSpectrum& s, double unit) {
   return list;
 }
 
-Json si_json(const GyroscopicPoint& p, const GyroscopicReportSettings& settings) {
+Json si_json(const gyroscopic::GyroscopicState& p, const GyroscopicReportSettings& settings) {
   const PhysicalScales& scales = settings.scales;
   const double unit = per_second(1.0, scales);
   Json si;
-  si["omega_rad_s"] = round_significant(scales.omega_from_alpha(p.statics.alpha));
+  si["omega_rad_s"] = round_significant(scales.omega_from_alpha(p.alpha));
   si["damping_per_s"] = round_significant(settings.gyroscopic.damping * unit);
   si["max_real_part_per_s"] = round_significant(p.spectrum.growth_rate * unit);
   si["flutter_frequency_rad_s"] = flutter_frequency(p.spectrum, unit);
@@ -67,7 +67,7 @@ std::string aligned(const std::vector<std::vector<std::string>>& rows, Values va
 
 std::string krein_text(int sign) { return sign > 0 ? "+1" : sign < 0 ? "-1" : "0"; }
 
-std::string summary_table(const GyroscopicPoint& p, const GyroscopicReportSettings& settings) {
+std::string summary_table(const gyroscopic::GyroscopicState& p, const GyroscopicReportSettings& settings) {
   const gyroscopic::GyroscopicSpectrum& s = p.spectrum;
   const auto with_si = [&](double rate, const std::string& unit) {
     std::string text = format_number(rate, 6) + " sqrt(g/l)";
@@ -75,9 +75,9 @@ std::string summary_table(const GyroscopicPoint& p, const GyroscopicReportSettin
     return text;
   };
   std::vector<std::vector<std::string>> rows = {
-      {"alpha", format_number(p.statics.alpha, 12)},
-      {"mode", std::to_string(p.statics.mode)},
-      {"elements", std::to_string(p.statics.elements) + " (ANCF)"},
+      {"alpha", format_number(p.alpha, 12)},
+      {"mode", std::to_string(p.mode)},
+      {"elements", std::to_string(p.elements) + " (ANCF)"},
       {"verdict", verdict_name(s.verdict)},
       {"max real part", with_si(s.growth_rate, "1/s")},
       {"flutter frequency", s.verdict == gyroscopic::Verdict::Flutter ? with_si(s.frequency, "rad/s") : "-"},
@@ -87,11 +87,11 @@ std::string summary_table(const GyroscopicPoint& p, const GyroscopicReportSettin
       {"damping", with_si(settings.gyroscopic.damping, "1/s")},
       {"rotation symmetry", s.symmetry_removed ? "removed (fixed angular momentum)" : "none (vertical state)"},
   };
-  if (settings.si) rows.insert(rows.begin() + 1, {"omega", format_number(settings.scales.omega_from_alpha(p.statics.alpha), 12) + " rad/s"});
+  if (settings.si) rows.insert(rows.begin() + 1, {"omega", format_number(settings.scales.omega_from_alpha(p.alpha), 12) + " rad/s"});
   return aligned(rows, Values::Left);
 }
 
-std::string eigenvalue_table(const GyroscopicPoint& p, const GyroscopicReportSettings& settings) {
+std::string eigenvalue_table(const gyroscopic::GyroscopicState& p, const GyroscopicReportSettings& settings) {
   std::vector<std::vector<std::string>> rows;
   std::vector<std::string> header = {"k", "Re lambda (sqrt(g/l))", "Im lambda (sqrt(g/l))", "Krein"};
   if (settings.si) header.insert(header.end(), {"Re (1/s)", "Im (rad/s)"});
@@ -107,6 +107,18 @@ std::string eigenvalue_table(const GyroscopicPoint& p, const GyroscopicReportSet
     rows.push_back(row);
   }
   return aligned(rows, Values::Right);
+}
+
+// Why a spectrum failed, for the message of exit 3.
+std::string spectrum_failure_text(const gyroscopic::GyroscopicSpectrum& spectrum) {
+  std::string why;
+  switch (spectrum.failure) {
+    case gyroscopic::Failure::NotPlanar: why = "the equilibrium is not planar"; break;
+    case gyroscopic::Failure::StiffnessModes: why = "the stiffness modes of a block were not found"; break;
+    case gyroscopic::Failure::QuadraticSpectrum: why = "the reduced quadratic eigenproblem did not converge"; break;
+    case gyroscopic::Failure::None: why = "the spectrum was not computed"; break;
+  }
+  return spectrum.detail.empty() ? why : why + " (" + spectrum.detail + ")";
 }
 
 // One case's row: the fields of gyroscopic_cases_csv.
@@ -127,10 +139,25 @@ std::vector<std::string> case_fields(const GyroscopicCase& c) {
 
 }  // namespace
 
-GyroscopicPoint analyze_gyroscopic_point(double alpha, int mode, const GyroscopicReportSettings& settings) {
-  GyroscopicPoint p{ancf::analyze_mode<3>(alpha, mode, settings.analysis), {}};
-  p.spectrum = gyroscopic::gyroscopic_spectrum(ancf::make_model<3>(alpha, settings.analysis), p.statics.q,
-                                               settings.gyroscopic);
+gyroscopic::GyroscopicState analyze_gyroscopic_point(double alpha, int mode, const GyroscopicReportSettings& settings) {
+  gyroscopic::GyroscopicState p = gyroscopic::analyze_state(settings.analysis, alpha, mode, settings.gyroscopic);
+  const std::string where = "mode " + std::to_string(mode) + " at alpha = " + format_number(alpha, 6);
+  switch (p.failure) {
+    case gyroscopic::StateFailure::None: break;
+    case gyroscopic::StateFailure::ModeAbsent: {
+      const shooting::ContinuumReference continuum;
+      if (!continuum.mode_exists(mode, alpha)) {
+        throw InputError("mode " + std::to_string(mode) + " does not exist at alpha = " + format_number(alpha) +
+                         ": it needs alpha > alpha_" + std::to_string(mode) + " = " +
+                         format_number(continuum.critical_alpha(mode)));
+      }
+      throw ConvergenceError(p.detail);
+    }
+    case gyroscopic::StateFailure::Statics: throw ConvergenceError("the planar statics of " + where + " failed: " + p.detail);
+    case gyroscopic::StateFailure::Spectrum:
+      throw ConvergenceError("the spectrum in space of " + where + " failed: " + spectrum_failure_text(p.spectrum) +
+                             "; other --elements may help");
+  }
   return p;
 }
 
@@ -143,19 +170,8 @@ std::string verdict_name(gyroscopic::Verdict verdict) {
   return "stable";  // unreachable: every enumerator is handled above
 }
 
-std::string spectrum_failure_text(const gyroscopic::GyroscopicSpectrum& spectrum) {
-  std::string why;
-  switch (spectrum.failure) {
-    case gyroscopic::Failure::NotPlanar: why = "the equilibrium is not planar"; break;
-    case gyroscopic::Failure::StiffnessModes: why = "the stiffness modes of a block were not found"; break;
-    case gyroscopic::Failure::QuadraticSpectrum: why = "the reduced quadratic eigenproblem did not converge"; break;
-    case gyroscopic::Failure::None: why = "the spectrum was not computed"; break;
-  }
-  return spectrum.detail.empty() ? why : why + " (" + spectrum.detail + ")";
-}
-
-std::vector<std::string> gyroscopic_warnings(const GyroscopicPoint& p, const GyroscopicReportSettings& settings) {
-  std::vector<std::string> warnings = p.statics.warnings;
+std::vector<std::string> gyroscopic_warnings(const gyroscopic::GyroscopicState& p, const GyroscopicReportSettings& settings) {
+  std::vector<std::string> warnings = p.planar.warnings;
   const gyroscopic::GyroscopicSpectrum& s = p.spectrum;
   if (settings.gyroscopic.damping > 0.0 && s.unstable_count != s.negative_stiffness()) {
     warnings.push_back("with damping " + format_number(settings.gyroscopic.damping, 6) + ", " +
@@ -166,12 +182,12 @@ std::vector<std::string> gyroscopic_warnings(const GyroscopicPoint& p, const Gyr
   return warnings;
 }
 
-nlohmann::ordered_json gyroscopic_json(const GyroscopicPoint& p, const GyroscopicReportSettings& settings) {
+nlohmann::ordered_json gyroscopic_json(const gyroscopic::GyroscopicState& p, const GyroscopicReportSettings& settings) {
   const gyroscopic::GyroscopicSpectrum& s = p.spectrum;
   Json j;
-  j["alpha"] = round_significant(p.statics.alpha);
-  j["mode"] = p.statics.mode;
-  j["elements"] = p.statics.elements;
+  j["alpha"] = round_significant(p.alpha);
+  j["mode"] = p.mode;
+  j["elements"] = p.elements;
   j["model"] = "ancf";
   j["verdict"] = verdict_name(s.verdict);
   j["max_real_part"] = round_significant(s.growth_rate);
@@ -195,12 +211,7 @@ std::vector<GyroscopicCase> analyze_paper_cases_in_space(const ancf::AnalysisOpt
     for (const double damping_per_s : {0.0, chain::kPaperChain.damping}) {
       GyroscopicReportSettings settings{.scales = scales, .si = true, .analysis = analysis, .gyroscopic = {}};
       settings.gyroscopic.damping = damping_per_s * scales.time_scale();
-      GyroscopicCase c{paper, damping_per_s, analyze_gyroscopic_point(paper.alpha(), paper.mode, settings)};
-      if (!c.point.spectrum.converged()) {
-        throw ConvergenceError("the spectrum in space of the paper's form " + std::to_string(paper.mode) +
-                               " failed: " + spectrum_failure_text(c.point.spectrum));
-      }
-      cases.push_back(std::move(c));
+      cases.push_back({paper, damping_per_s, analyze_gyroscopic_point(paper.alpha(), paper.mode, settings)});
     }
   }
   return cases;
@@ -235,10 +246,32 @@ std::string gyroscopic_cases_markdown(const std::vector<GyroscopicCase>& cases) 
   return out.str();
 }
 
-std::string gyroscopic_table(const GyroscopicPoint& p, const GyroscopicReportSettings& settings) {
+std::string gyroscopic_table(const gyroscopic::GyroscopicState& p, const GyroscopicReportSettings& settings) {
   return summary_table(p, settings) + "\nEigenvalues lambda of (lambda^2 M + lambda G + K) x = 0, one of each "
                                       "conjugate pair, smallest modulus first:\n\n" +
          eigenvalue_table(p, settings);
+}
+
+std::string eigenvector_csv(const gyroscopic::GyroscopicState& p, const GyroscopicReportSettings& settings) {
+  const gyroscopic::GyroscopicSpectrum& s = p.spectrum;
+  const auto model = ancf::make_model<3>(p.alpha, settings.analysis);
+  const auto equilibrium = model.node_positions(p.q);
+  std::ostringstream out;
+  out << "k,re_lambda,im_lambda,s,x,y,z,dx_re,dy_re,dz_re,dx_im,dy_im,dz_im\n";
+  for (Eigen::Index k = 0; k < s.eigenvectors.cols(); ++k) {
+    // Positions are coordinates: the nodes of a vector of coordinates are its nodal displacements.
+    const auto re = model.node_positions(s.eigenvectors.col(k).real());
+    const auto im = model.node_positions(s.eigenvectors.col(k).imag());
+    for (std::size_t node = 0; node < equilibrium.size(); ++node) {
+      out << k + 1 << ',' << format_number(s.eigenvalues[k].real()) << ',' << format_number(s.eigenvalues[k].imag())
+          << ',' << format_number(static_cast<double>(node) / p.elements);  // a uniform mesh
+      for (const auto* point : {&equilibrium[node], &re[node], &im[node]}) {
+        for (int c = 0; c < 3; ++c) out << ',' << format_number((*point)[c]);
+      }
+      out << '\n';
+    }
+  }
+  return out.str();
 }
 
 }  // namespace helicoseir::report

@@ -10,7 +10,7 @@
 #include "ancf/EquilibriumStability.hpp"
 #include "chain/PaperCases.hpp"
 #include "common/Scales.hpp"
-#include "gyroscopic/GyroscopicSpectrum.hpp"
+#include "gyroscopic/GyroscopicState.hpp"
 
 namespace helicoseir::report {
 
@@ -21,40 +21,39 @@ struct GyroscopicReportSettings {
   gyroscopic::GyroscopicOptions gyroscopic;  // damping, how many eigenvalues are listed
 };
 
-// One planar relative equilibrium and its spectrum in space.
-struct GyroscopicPoint {
-  ancf::EquilibriumStability statics;        // the equilibrium on the cable in space (z = 0)
-  gyroscopic::GyroscopicSpectrum spectrum;   // status Failed when the spectrum was not found
-};
-
-// Mode n (0: the vertical state) at alpha on the cable in space. Throws what ancf::analyze_mode throws
-// (ConvergenceError, DiscreteModeAbsent, InputError); a failed spectrum is returned with its status.
-GyroscopicPoint analyze_gyroscopic_point(double alpha, int mode, const GyroscopicReportSettings& settings);
+// Mode n (0: the vertical state) at alpha through gyroscopic::analyze_state, its failures turned into the
+// errors the command maps to exit codes (decided from StateFailure): a mode below its continuum branch point
+// InputError naming alpha_n; absent on the mesh, failed statics or spectrum ConvergenceError.
+gyroscopic::GyroscopicState analyze_gyroscopic_point(double alpha, int mode, const GyroscopicReportSettings& settings);
 
 // "stable", "flutter" or "divergence".
 std::string verdict_name(gyroscopic::Verdict verdict);
 
-// Why a spectrum failed, for the message of exit 3 (from its Failure, and what the solver said).
-std::string spectrum_failure_text(const gyroscopic::GyroscopicSpectrum& spectrum);
-
 // The statics' warnings, and with damping a count of unstable eigenvalues other than the negative stiffness
 // count (Kelvin-Tait-Chetaev says they are equal: a mismatch means an eigenvalue was missed or misplaced).
-std::vector<std::string> gyroscopic_warnings(const GyroscopicPoint& point, const GyroscopicReportSettings& settings);
+std::vector<std::string> gyroscopic_warnings(const gyroscopic::GyroscopicState& point, const GyroscopicReportSettings& settings);
 
 // alpha, mode, elements, model, verdict, max_real_part (0 when stable), flutter_frequency (null unless
 // flutter), negative_in_plane, negative_out_of_plane, unstable_count, eigenvalues ([re, im], one of each
 // conjugate pair, smallest modulus first), krein, damping, symmetry_removed, warnings; "si" with SI input.
-nlohmann::ordered_json gyroscopic_json(const GyroscopicPoint& point, const GyroscopicReportSettings& settings);
+nlohmann::ordered_json gyroscopic_json(const gyroscopic::GyroscopicState& point, const GyroscopicReportSettings& settings);
 
 // The same as an aligned table: the verdict and counts, then one row per listed eigenvalue.
-std::string gyroscopic_table(const GyroscopicPoint& point, const GyroscopicReportSettings& settings);
+std::string gyroscopic_table(const gyroscopic::GyroscopicState& point, const GyroscopicReportSettings& settings);
+
+// The listed eigenvectors (a state computed with settings.gyroscopic.eigenvectors) as shapes, one row per node
+// and eigenvector: k,re_lambda,im_lambda,s,x,y,z,dx_re,dy_re,dz_re,dx_im,dy_im,dz_im. k numbers the
+// eigenvalues as the JSON lists them; s is the undeformed arc length of the node (l), x, y, z its equilibrium
+// position (l), d* the nodal displacement of the eigenvector x (x^H M x = 1 with mu = l = 1, its largest
+// component real positive), real and imaginary parts: the motion is Re(x e^{lambda t}).
+std::string eigenvector_csv(const gyroscopic::GyroscopicState& point, const GyroscopicReportSettings& settings);
 
 // The paper's two cases in space, each undamped and with the paper's damping (gamma = 10 1/s relative to the
 // rotating frame), on the paper's chain scales.
 struct GyroscopicCase {
   chain::PaperCase paper;
   double damping_per_s = 0.0;
-  GyroscopicPoint point;
+  gyroscopic::GyroscopicState point;
 };
 // Throws ConvergenceError when a case's statics or spectrum fail.
 std::vector<GyroscopicCase> analyze_paper_cases_in_space(const ancf::AnalysisOptions& analysis);

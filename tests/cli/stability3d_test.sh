@@ -78,6 +78,15 @@ expect "table eigenvalues are the json's" awk -v json="$(jq -r '.eigenvalues[] |
     if (off(v[1], $2) || off(v[2], $3)) bad++ }
   END { exit !(rows == n && n > 0 && bad == 0) }' "$work/flutter.txt"
 
+# --eigenvectors: one row per node and listed eigenvector (64 elements: 65 nodes), the top fixed; checked
+# before any work; only with --3d.
+"$bin" stability --3d --alpha 20 --mode 2 --eigenvalues 3 --eigenvectors "$work/vectors.csv" >/dev/null 2>&1
+expect "eigenvectors header" test "$(head -1 "$work/vectors.csv")" = "k,re_lambda,im_lambda,s,x,y,z,dx_re,dy_re,dz_re,dx_im,dy_im,dz_im"
+expect "eigenvectors rows" test "$(($(wc -l <"$work/vectors.csv") - 1))" -eq $((65 * 3))
+expect "eigenvectors top fixed" test "$(awk -F, '$4 == 0 && ($8 != 0 || $9 != 0 || $10 != 0 || $11 != 0 || $12 != 0 || $13 != 0)' "$work/vectors.csv" | wc -l)" -eq 0
+check "eigenvectors unwritable" 2 "cannot write" -- stability --3d --alpha 20 --mode 2 --eigenvectors /proc/none/v.csv
+check "eigenvectors without --3d" 2 "--eigenvectors requires --3d" -- stability --alpha 20 --mode 2 --eigenvectors "$work/v2.csv"
+
 # Same inputs, same bytes.
 json --alpha 20 --mode 2 >"$work/again.json"
 expect "json byte-identical" cmp -s "$work/flutter.json" "$work/again.json"

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "common/Errors.hpp"
 #include "shooting/ShootingSolver.hpp"
 
 namespace helicoseir::report {
@@ -53,8 +54,8 @@ TEST(GyroscopicReport, VerticalStateHasTheBesselFrequencies) {
   }
 }
 
-// The JSON holds the library's spectrum of the same equilibrium, found here the way the library's own tests
-// find it (shooting seed, the cable in space, its statics), rounded only to 15 digits.
+// The JSON holds the library's spectrum of the same equilibrium, found here another way (the statics of the
+// cable in space from the shooting seed, where the report takes the planar statics embedded at z = 0).
 TEST(GyroscopicReport, JsonIsTheLibrarySpectrum) {
   const double alpha = 14.6789;
   const GyroscopicReportSettings s = settings_with();
@@ -98,7 +99,7 @@ TEST(GyroscopicReport, ModeOneIsStable) {
 // eigenvalue, which is among the listed ones, and it is off the axis (Krein 0).
 TEST(GyroscopicReport, ModeTwoFluttersAtAlphaTwenty) {
   const GyroscopicReportSettings s = settings_with();
-  const GyroscopicPoint p = analyze_gyroscopic_point(20.0, 2, s);
+  const gyroscopic::GyroscopicState p = analyze_gyroscopic_point(20.0, 2, s);
   const nlohmann::ordered_json j = gyroscopic_json(p, s);
   EXPECT_EQ(j["verdict"], "flutter");
   EXPECT_GT(j["max_real_part"].get<double>(), 0.0);
@@ -145,7 +146,7 @@ TEST(GyroscopicReport, SiRatesWithSiInput) {
 // header's do (right-aligned numbers), no key = value lines.
 TEST(GyroscopicReport, TableIsAligned) {
   const GyroscopicReportSettings s = settings_with();
-  const GyroscopicPoint p = analyze_gyroscopic_point(20.0, 2, s);
+  const gyroscopic::GyroscopicState p = analyze_gyroscopic_point(20.0, 2, s);
   const std::string table = gyroscopic_table(p, s);
   EXPECT_EQ(table.substr(0, table.find("\nEigenvalues")).find(" = "), std::string::npos);  // no SI: no "x = y 1/s"
   std::istringstream in(table.substr(table.find("\nk ") + 1));
@@ -157,6 +158,60 @@ TEST(GyroscopicReport, TableIsAligned) {
     EXPECT_EQ(line.size(), header.size()) << line;
   }
   EXPECT_EQ(rows, p.spectrum.eigenvalues.size());
+}
+
+// A mode below its branch point is bad input naming alpha_n (exit 2), as in the plane.
+TEST(GyroscopicReport, AbsentModeIsInputError) {
+  const GyroscopicReportSettings s = settings_with();
+  try {
+    analyze_gyroscopic_point(5.0, 3, s);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("alpha_3 = 18.72"), std::string::npos) << e.what();
+  }
+}
+
+std::vector<std::vector<double>> csv_rows(const std::string& text) {
+  std::vector<std::vector<double>> rows;
+  std::istringstream in(text);
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    std::vector<double> row;
+    std::istringstream fields(line);
+    for (std::string f; std::getline(fields, f, ',');) row.push_back(std::stod(f));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+// The vertical state's slowest eigenvector is the hanging chain's first mode, a whirl: in the rotating frame
+// y and z turn a quarter period apart with equal amplitude, |d(s)| proportional to J0(j01 sqrt(1 - s))
+// (GSL), the axial part negligible. Checked on the CSV's nodes to 2e-3 of the largest amplitude.
+TEST(GyroscopicReport, EigenvectorCsvIsTheHangingChainMode) {
+  GyroscopicReportSettings s = settings_with();
+  s.gyroscopic.eigenvectors = true;
+  s.gyroscopic.eigenvalues = 3;
+  const gyroscopic::GyroscopicState p = analyze_gyroscopic_point(1.0, 0, s);
+  const std::string csv = eigenvector_csv(p, s);
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "k,re_lambda,im_lambda,s,x,y,z,dx_re,dy_re,dz_re,dx_im,dy_im,dz_im");
+  const auto rows = csv_rows(csv);
+  const std::size_t nodes = static_cast<std::size_t>(p.elements) + 1;
+  ASSERT_EQ(rows.size(), nodes * p.spectrum.eigenvalues.size());
+  const double j01 = gsl_sf_bessel_zero_J0(1);
+  const auto amplitude = [](const std::vector<double>& r, int first) { return std::hypot(r[first], r[first + 3]); };
+  const double free_end = std::hypot(amplitude(rows[nodes - 1], 8), amplitude(rows[nodes - 1], 9));
+  ASSERT_GT(free_end, 0.0);
+  for (std::size_t i = 0; i < nodes; ++i) {
+    const auto& r = rows[i];
+    EXPECT_EQ(r[0], 1.0);
+    EXPECT_NEAR(r[3], static_cast<double>(i) / p.elements, 1e-15);
+    EXPECT_NEAR(r[2], std::abs(j01 / 2.0 - 1.0), 1e-3);  // the whirl at |W_1 - omega|
+    const double expected = free_end * gsl_sf_bessel_J0(j01 * std::sqrt(1.0 - r[3]));
+    EXPECT_NEAR(std::hypot(amplitude(r, 8), amplitude(r, 9)), expected, 2e-3 * free_end) << "s = " << r[3];
+    EXPECT_NEAR(amplitude(r, 8), amplitude(r, 9), 2e-3 * free_end) << "s = " << r[3];
+    EXPECT_LT(amplitude(r, 7), 2e-3 * free_end) << "s = " << r[3];
+  }
 }
 
 }  // namespace
