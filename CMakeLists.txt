@@ -31,7 +31,7 @@ add_library(helicoseir::helicoseir ALIAS helicoseir_lib)
 target_compile_definitions(helicoseir_lib INTERFACE HELICOSEIR_VERSION="${PROJECT_VERSION}")
 
 # The stages in layer order: each may depend only on stages before it (cmake/Stages.cmake).
-foreach(stage common chain linear shooting continuation ancf gyroscopic dynamics compare output report)
+foreach(stage common chain linear shooting continuation lumped ancf gyroscopic dynamics compare output report)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${stage}/CMakeLists.txt)
     add_subdirectory(src/${stage})
   endif()

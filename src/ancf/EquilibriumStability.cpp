@@ -9,6 +9,7 @@
 #include "common/Errors.hpp"
 #include "common/Format.hpp"
 #include "common/Limits.hpp"
+#include "lumped/LumpedChainModel.hpp"
 #include "shooting/ContinuumReference.hpp"
 
 namespace helicoseir::ancf {
@@ -395,20 +396,27 @@ EquilibriumStability analyze_vertical(const Model& model, const AnalysisOptions&
   return analyze(model, model.vertical_state(), vertical.shape, 0, 0.0, options, 0.0);
 }
 
-// The entry points for the plane and for space.
+// The entry points for the plane and for space, and the analyses on each model (the ANCF cable and the
+// lumped chain, a second discretization for cross-checks).
 #define HELICOSEIR_ANALYSES(DIM)                                                                                   \
   template CableModel<DIM> make_model<DIM>(double, const AnalysisOptions&);                                         \
-  template CableModel<DIM> model_at(const CableModel<DIM>&, double);                                                \
   template EquilibriumStability analyze_equilibrium<DIM>(const shooting::Equilibrium&, const AnalysisOptions&);     \
-  template EquilibriumStability analyze_equilibrium(const CableModel<DIM>&, const shooting::Equilibrium&,           \
+  template EquilibriumStability analyze_vertical<DIM>(double, const AnalysisOptions&);
+#define HELICOSEIR_MODEL_ANALYSES(MODEL)                                                                           \
+  template MODEL model_at(const MODEL&, double);                                                                    \
+  template EquilibriumStability analyze_equilibrium(const MODEL&, const shooting::Equilibrium&,                     \
                                                     const AnalysisOptions&);                                        \
-  template EquilibriumStability analyze_equilibrium(const CableModel<DIM>&, const shooting::Equilibrium&,           \
+  template EquilibriumStability analyze_equilibrium(const MODEL&, const shooting::Equilibrium&,                     \
                                                     const AnalysisOptions&, const Eigen::VectorXd&);                \
-  template double discrete_branch_point(const CableModel<DIM>&, int, const AnalysisOptions&);                       \
-  template EquilibriumStability analyze_vertical<DIM>(double, const AnalysisOptions&);                              \
-  template EquilibriumStability analyze_vertical(const CableModel<DIM>&, const AnalysisOptions&);
+  template double discrete_branch_point(const MODEL&, int, const AnalysisOptions&);                                 \
+  template EquilibriumStability analyze_vertical(const MODEL&, const AnalysisOptions&);
 HELICOSEIR_ANALYSES(2)
 HELICOSEIR_ANALYSES(3)
+HELICOSEIR_MODEL_ANALYSES(CableModel<2>)
+HELICOSEIR_MODEL_ANALYSES(CableModel<3>)
+HELICOSEIR_MODEL_ANALYSES(lumped::LumpedChainModel<2>)
+HELICOSEIR_MODEL_ANALYSES(lumped::LumpedChainModel<3>)
+#undef HELICOSEIR_MODEL_ANALYSES
 #undef HELICOSEIR_ANALYSES
 
 }  // namespace helicoseir::ancf

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "common/Errors.hpp"
+#include "lumped/LumpedChainModel.hpp"
 
 namespace helicoseir::ancf {
 
@@ -239,12 +240,15 @@ AmplitudeSolution solve_static_at_amplitude(const Model& model, const Eigen::Vec
   return out;
 }
 
-template AmplitudeSolution solve_static_at_amplitude(const CableModel<2>&, const Eigen::VectorXd&, double,
-                                                     const StaticOptions&);
-template AmplitudeSolution solve_static_at_amplitude(const CableModel<3>&, const Eigen::VectorXd&, double,
-                                                     const StaticOptions&);
-
-template StaticSolution solve_static(const CableModel<2>&, const Eigen::VectorXd&, const StaticOptions&);
-template StaticSolution solve_static(const CableModel<3>&, const Eigen::VectorXd&, const StaticOptions&);
+// The statics of each model: the ANCF cable and the lumped chain (a second discretization for cross-checks).
+#define HELICOSEIR_STATICS(MODEL)                                                                                  \
+  template StaticSolution solve_static(const MODEL&, const Eigen::VectorXd&, const StaticOptions&);                 \
+  template AmplitudeSolution solve_static_at_amplitude(const MODEL&, const Eigen::VectorXd&, double,                \
+                                                       const StaticOptions&);
+HELICOSEIR_STATICS(CableModel<2>)
+HELICOSEIR_STATICS(CableModel<3>)
+HELICOSEIR_STATICS(lumped::LumpedChainModel<2>)
+HELICOSEIR_STATICS(lumped::LumpedChainModel<3>)
+#undef HELICOSEIR_STATICS
 
 }  // namespace helicoseir::ancf

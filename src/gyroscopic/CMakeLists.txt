@@ -1,4 +1,4 @@
 helicoseir_add_stage(gyroscopic
   SOURCES GyroscopicSpectrum.cpp QuadraticEigen.cpp ReducedSystem.cpp
-  DEPENDS common ancf
+  DEPENDS common ancf lumped
   LIBRARIES Eigen3::Eigen)

@@ -8,6 +8,7 @@
 #include "common/Errors.hpp"
 #include "gyroscopic/QuadraticEigen.hpp"
 #include "gyroscopic/ReducedSystem.hpp"
+#include "lumped/LumpedChainModel.hpp"
 
 namespace helicoseir::gyroscopic {
 
@@ -125,6 +126,8 @@ GyroscopicSpectrum gyroscopic_spectrum(const Model& model, const Eigen::VectorXd
 }
 
 template GyroscopicSpectrum gyroscopic_spectrum(const ancf::CableModel<3>&, const Eigen::VectorXd&,
+                                                const GyroscopicOptions&);
+template GyroscopicSpectrum gyroscopic_spectrum(const lumped::LumpedChainModel<3>&, const Eigen::VectorXd&,
                                                 const GyroscopicOptions&);
 
 }  // namespace helicoseir::gyroscopic

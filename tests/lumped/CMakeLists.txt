@@ -1,0 +1,1 @@
+helicoseir_add_test(test_lumped LumpedChainModelTest.cpp LumpedAgreementTest.cpp)

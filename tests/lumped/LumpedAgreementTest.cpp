@@ -1,0 +1,70 @@
+// The two discretizations agree (issue 12): the lumped chain and the ANCF cable, built independently,
+// give the same 3D verdict at sampled states of modes 1-3 (the paper's cases among them) and the same
+// growth rate inside the mode-2 flutter window near alpha = 20. The bead count is chosen by measuring the
+// lumped chain's own discretization error (Richardson, N against 2N) against the tolerances.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "gyroscopic/GyroscopicSpectrum.hpp"
+#include "LumpedStates.hpp"
+
+namespace helicoseir::lumped {
+namespace {
+
+// The default ANCF mesh of the gyroscopic tests, and the bead count whose error is below the tolerances.
+constexpr int kElements = 64;
+constexpr int kBeads = 200;
+
+template <class Model>
+gyroscopic::GyroscopicSpectrum spectrum(const testing::ModelState<Model>& state) {
+  gyroscopic::GyroscopicSpectrum s = gyroscopic::gyroscopic_spectrum(state.model, state.q, {});
+  EXPECT_TRUE(s.converged()) << s.detail;
+  return s;
+}
+
+// Same verdict, same stiffness counts, same number of unstable eigenvalues.
+TEST(LumpedAgreement, SameVerdictsAsTheAncfCableAtSampledStates) {
+  for (auto [alpha, mode] : {std::pair{0.5, 0}, std::pair{5.0, 1}, std::pair{20.0, 1}, std::pair{40.0, 1},
+                             std::pair{10.0, 2}, std::pair{14.6789, 2}, std::pair{20.0, 2}, std::pair{30.0, 2},
+                             std::pair{25.0, 3}, std::pair{40.7747, 3}, std::pair{60.0, 3}}) {
+    const gyroscopic::GyroscopicSpectrum a = spectrum(testing::ancf_state(alpha, mode, kElements));
+    const gyroscopic::GyroscopicSpectrum b = spectrum(testing::lumped_state<3>(alpha, mode, kBeads));
+    std::printf("mode %d alpha %7.4f: ANCF verdict %d max Re %.6e freq %.6f | lumped verdict %d max Re %.6e freq %.6f\n",
+                mode, alpha, static_cast<int>(a.verdict), a.max_real_part, a.frequency, static_cast<int>(b.verdict),
+                b.max_real_part, b.frequency);
+    EXPECT_EQ(b.verdict, a.verdict) << mode << " " << alpha;
+    EXPECT_EQ(b.negative_in_plane, a.negative_in_plane) << mode << " " << alpha;
+    EXPECT_EQ(b.negative_out_of_plane, a.negative_out_of_plane) << mode << " " << alpha;
+    EXPECT_EQ(b.unstable_count, a.unstable_count) << mode << " " << alpha;
+  }
+}
+
+// Inside the mode-2 window near alpha = 20: the growth rates agree within 1%, and each model's own
+// discretization error (N against 2N; extrapolated, error(N) ~ 4/3 |g_N - g_2N| at second order, the
+// ANCF cable converging faster) is well below that.
+TEST(LumpedAgreement, GrowthRateInsideTheModeTwoWindowWithinOnePercent) {
+  const double alpha = 20.0;
+  const gyroscopic::GyroscopicSpectrum ancf = spectrum(testing::ancf_state(alpha, 2, kElements));
+  const gyroscopic::GyroscopicSpectrum ancf_fine = spectrum(testing::ancf_state(alpha, 2, 2 * kElements));
+  const gyroscopic::GyroscopicSpectrum beads = spectrum(testing::lumped_state<3>(alpha, 2, kBeads));
+  const gyroscopic::GyroscopicSpectrum beads_fine = spectrum(testing::lumped_state<3>(alpha, 2, 2 * kBeads));
+  ASSERT_EQ(ancf.verdict, gyroscopic::Verdict::Flutter);
+  ASSERT_EQ(beads.verdict, gyroscopic::Verdict::Flutter);
+  const double lumped_error = 4.0 / 3.0 * std::abs(beads.growth_rate - beads_fine.growth_rate) / beads_fine.growth_rate;
+  const double ancf_error = std::abs(ancf.growth_rate - ancf_fine.growth_rate) / ancf_fine.growth_rate;
+  const double difference = std::abs(beads.growth_rate - ancf.growth_rate) / ancf.growth_rate;
+  std::printf("mode 2, alpha 20: growth ANCF %d: %.8f, %d: %.8f; lumped %d: %.8f, %d: %.8f\n", kElements,
+              ancf.growth_rate, 2 * kElements, ancf_fine.growth_rate, kBeads, beads.growth_rate, 2 * kBeads,
+              beads_fine.growth_rate);
+  std::printf("relative: lumped error %.3e, ANCF error %.3e, difference %.3e; frequency ANCF %.6f lumped %.6f\n",
+              lumped_error, ancf_error, difference, ancf.frequency, beads.frequency);
+  EXPECT_LT(difference, 1e-2);
+  EXPECT_LT(lumped_error, 2e-3);
+  EXPECT_LT(ancf_error, 1e-3);
+  EXPECT_NEAR(beads.frequency, ancf.frequency, 1e-2 * ancf.frequency);
+}
+
+}  // namespace
+}  // namespace helicoseir::lumped
