@@ -72,35 +72,32 @@ Eigen::VectorXcd full_vector(const ReducedSystem& r, const Eigen::SparseMatrix<d
 }
 
 // One of each conjugate pair, by modulus; the first `count`, and further ones while any unstable is left.
-// Returns the listed values' indices in `e`.
-std::vector<std::size_t> take_listing(const Eigenpairs& e, int count, GyroscopicSpectrum& out) {
-  std::vector<std::size_t> upper;
-  for (std::size_t j = 0; j < e.values.size(); ++j) {
-    if (e.values[j].imag() >= 0.0) upper.push_back(j);
+std::vector<std::complex<double>> listed_values(const Eigenpairs& e, int count) {
+  std::vector<Complex> upper;
+  for (Complex l : e.values) {
+    if (l.imag() >= 0.0) upper.push_back(l);
   }
-  std::sort(upper.begin(), upper.end(), [&](std::size_t a, std::size_t b) {
-    const Complex x = e.values[a], y = e.values[b];
+  std::sort(upper.begin(), upper.end(), [](Complex x, Complex y) {
     if (std::abs(x) != std::abs(y)) return std::abs(x) < std::abs(y);
     return x.real() != y.real() ? x.real() < y.real() : x.imag() < y.imag();
   });
   std::size_t listed = std::min(upper.size(), static_cast<std::size_t>(count));
   for (std::size_t k = listed; k < upper.size(); ++k) {
-    if (e.values[upper[k]].real() > 0.0) listed = k + 1;
-  }
-  for (std::size_t k = 0; k < listed; ++k) {
-    out.eigenvalues.push_back(e.values[upper[k]]);
-    out.krein.push_back(e.krein[upper[k]]);
+    if (upper[k].real() > 0.0) listed = k + 1;
   }
   upper.resize(listed);
   return upper;
 }
 
-void take_vectors(const ReducedSystem& r, const Eigen::SparseMatrix<double>& mass, const Eigenpairs& e,
-                  const std::vector<std::size_t>& listed, GyroscopicSpectrum& out) {
-  out.eigenvectors.resize(mass.rows(), static_cast<Eigen::Index>(listed.size()));
-  for (std::size_t k = 0; k < listed.size(); ++k) {
-    out.eigenvectors.col(static_cast<Eigen::Index>(k)) =
-        full_vector(r, mass, e.vectors.col(static_cast<Eigen::Index>(listed[k])));
+// The listed eigenvalues with their Krein signs and, when asked, their eigenvectors in full coordinates.
+void take_listing(const ReducedSystem& r, const Linearization& linearization, const Eigenpairs& e,
+                  const GyroscopicOptions& options, GyroscopicSpectrum& out) {
+  out.eigenvalues = listed_values(e, options.eigenvalues);
+  if (options.eigenvectors) out.eigenvectors.resize(linearization.mass.rows(), static_cast<Eigen::Index>(out.eigenvalues.size()));
+  for (std::size_t k = 0; k < out.eigenvalues.size(); ++k) {
+    const Eigen::VectorXcd reduced = reduced_eigenvector(r, options.damping, out.eigenvalues[k]);
+    out.krein.push_back(krein_signature(r, options.damping, out.eigenvalues[k], reduced));
+    if (options.eigenvectors) out.eigenvectors.col(static_cast<Eigen::Index>(k)) = full_vector(r, linearization.mass, reduced);
   }
 }
 
@@ -111,14 +108,13 @@ GyroscopicSpectrum spectrum_of(const Linearization& linearization, const Gyrosco
   basis.eigen_solver = options.eigen_solver;
   const ReducedSystem reduced = reduce(linearization, basis);
   if (!reduced.converged) return failed(Failure::StiffnessModes, reduced.failure);
-  const Eigenpairs pairs = quadratic_eigenvalues(reduced, options.damping, options.eigenvectors);
+  const Eigenpairs pairs = quadratic_eigenvalues(reduced, options.damping);
   if (!pairs.converged) return failed(Failure::QuadraticSpectrum, "the dense eigen-solver of the reduced problem did not converge");
   GyroscopicSpectrum out;
   out.status = Status::Converged;
   take_stiffness(reduced, out);
   take_stability(pairs, out);
-  const std::vector<std::size_t> listed = take_listing(pairs, options.eigenvalues, out);
-  if (options.eigenvectors) take_vectors(reduced, linearization.mass, pairs, listed, out);
+  take_listing(reduced, linearization, pairs, options, out);
   return out;
 }
 

@@ -30,7 +30,7 @@ struct GyroscopicOptions {
   double damping = 0.0;        // gamma of D = gamma M, in sqrt(g/l)
   bool coriolis = true;        // false: G left out (then the spectrum is that of K alone)
   Method method = Method::Projection;
-  int basis_modes = 40;        // stiffness modes per block for Method::Projection
+  int basis_modes = 16;        // stiffness modes per block for Method::Projection (with the static corrections)
   int eigenvalues = 12;        // listed at least (every one with positive real part is listed too)
   bool eigenvectors = false;   // also each listed eigenvalue's eigenvector (GyroscopicSpectrum::eigenvectors)
   ancf::StabilityOptions eigen_solver;  // Spectra's tolerance and restarts for the stiffness modes

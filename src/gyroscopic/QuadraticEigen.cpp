@@ -1,6 +1,7 @@
 #include "gyroscopic/QuadraticEigen.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 #include <cmath>
 
 namespace helicoseir::gyroscopic {
@@ -11,22 +12,12 @@ using Complex = std::complex<double>;
 
 int sign(double v) { return v > 0.0 ? 1 : (v < 0.0 ? -1 : 0); }
 
-// Undamped without G: lambda^2 = -mu for each diagonal stiffness mu; an oscillation's energy is 2 mu > 0.
-Eigenpairs stiffness_only(const ReducedSystem& s, bool vectors) {
+// Undamped without G: lambda^2 = -mu for each diagonal stiffness mu.
+Eigenpairs stiffness_only(const ReducedSystem& s) {
   Eigenpairs out;
-  // Each mode is its own eigenvector; the symmetry's share is zero, since h = W^T G g_hat vanishes with G.
-  if (vectors) out.vectors = Eigen::MatrixXcd::Zero(s.size() + (s.symmetry_removed ? 1 : 0), 2 * s.size());
   for (double mu : s.stiffness) {
-    if (vectors) {
-      const Eigen::Index mode = static_cast<Eigen::Index>(out.values.size()) / 2;
-      out.vectors(mode, 2 * mode) = out.vectors(mode, 2 * mode + 1) = 1.0;
-    }
     const double root = std::sqrt(std::abs(mu));
-    const bool oscillation = mu >= 0.0;
-    for (double side : {1.0, -1.0}) {
-      out.values.push_back(oscillation ? Complex(0.0, side * root) : Complex(side * root, 0.0));
-      out.krein.push_back(oscillation ? 1 : 0);
-    }
+    for (double side : {1.0, -1.0}) out.values.push_back(mu >= 0.0 ? Complex(0.0, side * root) : Complex(side * root, 0.0));
   }
   out.converged = true;
   return out;
@@ -45,7 +36,8 @@ Eigen::VectorXd displacement_scale(const Eigen::MatrixXd& k) {
 }
 
 // The companion of y'' + G y' + K y = 0 for (d y, y'), d = displacement_scale(K).
-Eigen::MatrixXd undamped_companion(const Eigen::MatrixXd& k, const Eigen::MatrixXd& g, const Eigen::VectorXd& d) {
+Eigen::MatrixXd undamped_companion(const Eigen::MatrixXd& k, const Eigen::MatrixXd& g) {
+  const Eigen::VectorXd d = displacement_scale(k);
   const Eigen::Index m = k.rows();
   Eigen::MatrixXd a = Eigen::MatrixXd::Zero(2 * m, 2 * m);
   a.topRightCorner(m, m) = d.asDiagonal();
@@ -84,62 +76,70 @@ std::vector<Complex> hamiltonian_symmetrized(const Eigen::VectorXcd& l) {
   return out;
 }
 
-// The reduced eigenvectors (y; a) from the companion's (d y, y', ...): the symmetry's share a from b = lambda a,
-// with b the third block of the damped companion or, undamped, h^T y (zero angular momentum, see
-// ReducedSystem.hpp). A zero eigenvalue (only at a bifurcation point) has no share.
-Eigen::MatrixXcd reduced_vectors(const ReducedSystem& s, const Eigen::MatrixXcd& companion_vectors,
-                                 const Eigen::VectorXcd& values, const Eigen::VectorXd& d, bool damped_form) {
-  const Eigen::Index m = s.size();
-  const Eigen::Index extra = s.symmetry_removed ? 1 : 0;
-  Eigen::MatrixXcd out(m + extra, values.size());
-  out.topRows(m) = d.cwiseInverse().asDiagonal() * companion_vectors.topRows(m);
-  if (extra == 0) return out;
-  for (Eigen::Index j = 0; j < values.size(); ++j) {
-    const Complex b = damped_form ? companion_vectors(2 * m, j) : Complex(s.coupling.dot(out.col(j).head(m)));
-    out(m, j) = values[j] == 0.0 ? Complex(0.0) : b / values[j];
-  }
-  return out;
-}
-
-Eigenpairs gyroscopic(const ReducedSystem& s, bool vectors) {
-  const Eigen::MatrixXd k = amended_stiffness(s);
-  const Eigen::VectorXd d = displacement_scale(k);
-  const Eigen::EigenSolver<Eigen::MatrixXd> eigen(undamped_companion(k, s.gyroscopic, d));
+Eigenpairs gyroscopic(const ReducedSystem& s) {
+  const Eigen::EigenSolver<Eigen::MatrixXd> eigen(undamped_companion(amended_stiffness(s), s.gyroscopic), false);
   Eigenpairs out;
   if (eigen.info() != Eigen::Success) return out;
   out.values = hamiltonian_symmetrized(eigen.eigenvalues());
-  const Eigen::Index m = s.size();
-  for (std::size_t j = 0; j < out.values.size(); ++j) {
-    if (out.values[j].real() != 0.0) {
-      out.krein.push_back(0);
-      continue;
-    }
-    const Eigen::VectorXcd y = d.cwiseInverse().asDiagonal() * eigen.eigenvectors().col(static_cast<Eigen::Index>(j)).head(m);
-    const double w = out.values[j].imag();
-    out.krein.push_back(sign((y.adjoint() * k * y).real()(0) + w * w * y.squaredNorm()));
-  }
-  if (vectors) out.vectors = reduced_vectors(s, eigen.eigenvectors(), eigen.eigenvalues(), d, false);
   out.converged = true;
   return out;
 }
 
-Eigenpairs damped(const ReducedSystem& s, double gamma, bool vectors) {
-  const Eigen::EigenSolver<Eigen::MatrixXd> eigen(damped_companion(s, gamma), vectors);
+Eigenpairs damped(const ReducedSystem& s, double gamma) {
+  const Eigen::EigenSolver<Eigen::MatrixXd> eigen(damped_companion(s, gamma), false);
   Eigenpairs out;
   if (eigen.info() != Eigen::Success) return out;
   const Eigen::VectorXcd l = eigen.eigenvalues();
   out.values.assign(l.data(), l.data() + l.size());
-  out.krein.assign(out.values.size(), 0);
-  if (vectors) out.vectors = reduced_vectors(s, eigen.eigenvectors(), l, displacement_scale(s.coupled_stiffness), true);
   out.converged = true;
   return out;
 }
 
+// P(lambda) = lambda^2 I + lambda (Gh + gamma I) + Kh + lambda / (lambda + gamma) h h^T: the system on y
+// alone once b = lambda h^T y / (lambda + gamma) is eliminated (undamped: Kh + h h^T, the amended stiffness).
+Eigen::MatrixXcd reduced_pencil(const ReducedSystem& s, double gamma, Complex lambda) {
+  const Eigen::Index m = s.size();
+  Eigen::MatrixXcd p = lambda * (s.gyroscopic.cast<Complex>() + gamma * Eigen::MatrixXcd::Identity(m, m));
+  p += s.coupled_stiffness.cast<Complex>();
+  p.diagonal().array() += lambda * lambda;
+  if (s.symmetry_removed) {
+    p += (lambda / (lambda + gamma)) * (s.coupling * s.coupling.transpose()).cast<Complex>();
+  }
+  return p;
+}
+
 }  // namespace
 
-Eigenpairs quadratic_eigenvalues(const ReducedSystem& system, double gamma, bool vectors) {
-  if (gamma > 0.0) return damped(system, gamma, vectors);
-  return system.gyroscopic.isZero(0.0) ? stiffness_only(system, vectors) : gyroscopic(system, vectors);
+Eigenpairs quadratic_eigenvalues(const ReducedSystem& system, double gamma) {
+  if (gamma > 0.0) return damped(system, gamma);
+  return system.gyroscopic.isZero(0.0) ? stiffness_only(system) : gyroscopic(system);
+}
+
+Eigen::VectorXcd reduced_eigenvector(const ReducedSystem& system, double gamma, Complex lambda) {
+  const Eigen::Index m = system.size();
+  // Inverse iteration: P is singular at an eigenvalue only to round-off, and the solve's growth in the
+  // null direction is what is wanted. The shift is moved off lambda by far less than any gap between
+  // eigenvalues, so that an eigenvalue computed to the last bit cannot make the factorization break down.
+  const Complex shift = lambda + 1e-12 * std::max(1.0, std::abs(lambda));
+  const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(reduced_pencil(system, gamma, shift));
+  Eigen::VectorXcd y = Eigen::VectorXcd::LinSpaced(m, 1.0, 2.0);  // deterministic, not orthogonal to a mode
+  for (int step = 0; step < 3; ++step) {
+    y = lu.solve(y);
+    y /= y.norm();
+  }
+  Eigen::VectorXcd out(m + (system.symmetry_removed ? 1 : 0));
+  out.head(m) = y;
+  if (system.symmetry_removed) {
+    out[m] = lambda + gamma == 0.0 ? Complex(0.0) : Complex(system.coupling.cast<Complex>().dot(y)) / (lambda + gamma);
+  }
+  return out;
+}
+
+int krein_signature(const ReducedSystem& system, double gamma, Complex lambda, const Eigen::VectorXcd& reduced) {
+  if (gamma > 0.0 || lambda.real() != 0.0) return 0;
+  const Eigen::VectorXcd y = reduced.head(system.size());
+  const double energy = (y.adjoint() * amended_stiffness(system) * y).real()(0) + lambda.imag() * lambda.imag() * y.squaredNorm();
+  return sign(energy);
 }
 
 }  // namespace helicoseir::gyroscopic

@@ -1,5 +1,5 @@
 #pragma once
-// The eigenvalues of a reduced system (ReducedSystem.hpp), each with the Krein signature of an imaginary one.
+// The eigenvalues of a reduced system (ReducedSystem.hpp); the eigenvector and Krein signature of one.
 //
 // Structure. Undamped, the spectrum is Hamiltonian: with lambda also -lambda, conj(lambda), -conj(lambda).
 // - Without the Coriolis force the problem is y'' + Kh y = 0 with Kh diagonal in the modal basis, so
@@ -29,14 +29,21 @@ namespace helicoseir::gyroscopic {
 struct Eigenpairs {
   bool converged = false;
   std::vector<std::complex<double>> values;  // the whole spectrum (conjugates included), unsorted
-  std::vector<int> krein;                    // per value: +1, -1, or 0 off the axis
-  // Per value, when asked: its eigenvector in the reduced coordinates, y (the basis W) and, when a
-  // symmetry is removed, a last row a (the share of g_hat), unnormalized.
-  Eigen::MatrixXcd vectors;
 };
 
 // gamma: the damping D = gamma M. A system with G = 0 (exactly: the Coriolis force left out, or omega = 0)
-// takes the lambda^2 = -mu route. `vectors`: fill Eigenpairs::vectors.
-Eigenpairs quadratic_eigenvalues(const ReducedSystem& system, double gamma, bool vectors = false);
+// takes the lambda^2 = -mu route. Eigenvalues only: the eigen-solver's vectors would cost half as much
+// again, and only the listed eigenvalues need one.
+Eigenpairs quadratic_eigenvalues(const ReducedSystem& system, double gamma);
+
+// The eigenvector of the eigenvalue lambda in the reduced coordinates: y (the basis W) and, when a symmetry
+// is removed, a last entry a, the share of g_hat (a = h^T y / (lambda + gamma)); |y| = 1. By inverse
+// iteration on the reduced quadratic problem (m x m, complex).
+Eigen::VectorXcd reduced_eigenvector(const ReducedSystem& system, double gamma, std::complex<double> lambda);
+
+// The Krein signature of lambda with its reduced eigenvector: +1 or -1 on the imaginary axis of the
+// undamped problem, 0 off it or when damped.
+int krein_signature(const ReducedSystem& system, double gamma, std::complex<double> lambda,
+                    const Eigen::VectorXcd& reduced);
 
 }  // namespace helicoseir::gyroscopic

@@ -187,9 +187,22 @@ ReducedSystem reduce_or_throw(const Linearization& lin, const BasisOptions& opti
   }
   BlockBasis normal = rayleigh_ritz(normal_modes, k_out, m_out);
   BlockBasis plane = modal_basis(block_modes(k_in, m_in, lin.omega, options), m_in);
-  if (lin.gyroscopic.nonZeros() > 0 && !complete(static_cast<int>(in_plane.size()), options)) {
-    const Eigen::MatrixXd coriolis = lin.gyroscopic * embedded(normal.vectors, out_of_plane, dof);
-    plane = concatenated(plane, static_correction(plane.vectors, k_in, m_in, shift(lin.omega), rows_of(coriolis, in_plane)));
+  if (lin.gyroscopic.nonZeros() > 0) {
+    // Each block's truncated modes respond to the Coriolis forces of the other block's modes (computed
+    // before either is corrected); the out-of-plane responses stay M-orthogonal to g as well.
+    const Eigen::MatrixXd on_plane = rows_of(lin.gyroscopic * embedded(normal.vectors, out_of_plane, dof), in_plane);
+    const Eigen::MatrixXd on_normal = rows_of(lin.gyroscopic * embedded(plane.vectors, in_plane, dof), out_of_plane);
+    if (!complete(static_cast<int>(in_plane.size()), options)) {
+      plane = concatenated(plane, static_correction(plane.vectors, k_in, m_in, shift(lin.omega), on_plane));
+    }
+    if (!complete(static_cast<int>(out_of_plane.size()), options)) {
+      Eigen::MatrixXd against = normal.vectors;
+      if (r.symmetry_removed) {
+        against.conservativeResize(Eigen::NoChange, against.cols() + 1);
+        against.col(against.cols() - 1) = rows_of(g_hat, out_of_plane);
+      }
+      normal = concatenated(normal, static_correction(against, k_out, m_out, shift(lin.omega), on_normal));
+    }
   }
   r.in_plane_size = static_cast<int>(plane.values.size());
   r.basis = Eigen::MatrixXd::Zero(dof, plane.vectors.cols() + normal.vectors.cols());

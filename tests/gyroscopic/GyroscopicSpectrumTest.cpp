@@ -163,29 +163,48 @@ TEST(GyroscopicSpectrum, InPlaneBlockRecoversThePlanarSpectrum) {
   }
 }
 
-// The projection onto 40 stiffness modes per block (with the static correction) against every mode: to
-// 1e-8 on 12 elements (the in-plane block of 50 is then projected onto 40 modes and the correction); on 24
-// elements the truncated out-of-plane block (40 of 49 modes) leaves up to 7e-7 (measured), within 2e-6.
+// The largest relative error of the 12 listed eigenvalues of the projection against every mode.
+double projection_error(const State& state, std::vector<int>* krein_mismatches = nullptr) {
+  GyroscopicOptions dense;
+  dense.method = Method::Dense;
+  const GyroscopicSpectrum full = spectrum(state, dense);
+  const GyroscopicSpectrum projected = spectrum(state);
+  EXPECT_LT(projected.basis_size, full.basis_size);
+  EXPECT_EQ(projected.verdict, full.verdict);
+  double worst = 0.0;
+  for (std::size_t k = 0; k < 12; ++k) {
+    worst = std::max(worst, std::abs(projected.eigenvalues[k] - full.eigenvalues[k]) / std::abs(full.eigenvalues[k]));
+    if (krein_mismatches && projected.krein[k] != full.krein[k]) krein_mismatches->push_back(static_cast<int>(k));
+  }
+  return worst;
+}
+
+// The projection (16 stiffness modes per block and the static corrections) against every mode: within
+// 3e-6 relative on 12 and 24 elements (measured at most 9.2e-7), with the same Krein signs and verdict.
 TEST(GyroscopicSpectrum, ProjectionAgreesWithTheFullProblem) {
-  for (auto [elements, tolerance] : {std::pair{12, 1e-8}, std::pair{24, 2e-6}}) {
+  for (int elements : {12, 24}) {
     for (auto [alpha, mode] : {std::pair{5.0, 1}, std::pair{14.6789, 2}, std::pair{20.0, 2}}) {
-      const State state = branch_state(alpha, mode, elements);
-      GyroscopicOptions dense;
-      dense.method = Method::Dense;
-      const GyroscopicSpectrum full = spectrum(state, dense);
-      const GyroscopicSpectrum projected = spectrum(state);
-      EXPECT_LT(projected.basis_size, full.basis_size + 1);
-      ASSERT_GE(projected.eigenvalues.size(), 12u);
-      ASSERT_GE(full.eigenvalues.size(), 12u);
-      for (std::size_t k = 0; k < 12; ++k) {
-        EXPECT_LE(std::abs(projected.eigenvalues[k] - full.eigenvalues[k]), tolerance * std::abs(full.eigenvalues[k]))
-            << elements << " elements, alpha " << alpha << ", " << k << ": " << projected.eigenvalues[k] << " vs "
-            << full.eigenvalues[k];
-        EXPECT_EQ(projected.krein[k], full.krein[k]) << elements << " " << alpha << " " << k;
-      }
-      EXPECT_EQ(projected.verdict, full.verdict) << elements << " " << alpha;
+      std::vector<int> mismatches;
+      const double error = projection_error(branch_state(alpha, mode, elements), &mismatches);
+      EXPECT_LT(error, 3e-6) << elements << " elements, alpha " << alpha;
+      EXPECT_TRUE(mismatches.empty()) << elements << " elements, alpha " << alpha;
     }
   }
+}
+
+// What the projection leaves is the dynamic response of the truncated axial modes (ReducedSystem.hpp),
+// relative size lambda^2 / EA: a hundred times softer chain, about a hundred times the error (measured
+// 6.5e-7 at EA = 1e6 and 5.7e-5 at EA = 1e4 on 24 elements), and ten times stiffer, less.
+TEST(GyroscopicSpectrum, ProjectionErrorScalesWithTheAxialCompliance) {
+  const double stiff = projection_error(branch_state(20.0, 2, 24, 1e6));
+  const double soft = projection_error(branch_state(20.0, 2, 24, 1e4));
+  const double stiffer = projection_error(branch_state(20.0, 2, 24, 1e7));
+  RecordProperty("error_ea_1e4", std::to_string(soft));
+  RecordProperty("error_ea_1e6", std::to_string(stiff));
+  RecordProperty("error_ea_1e7", std::to_string(stiffer));
+  EXPECT_GT(soft, 30.0 * stiff);
+  EXPECT_LT(soft, 300.0 * stiff);
+  EXPECT_LT(stiffer, stiff);
 }
 
 // The reduction against the unreduced problem: the companion of M^-1 K and M^-1 G has two eigenvalues
