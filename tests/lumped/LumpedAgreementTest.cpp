@@ -1,11 +1,13 @@
 // The two discretizations agree (issue 12): the lumped chain and the ANCF cable, built independently,
 // give the same 3D verdict at sampled states of modes 1-3 (the paper's cases among them) and the same
-// growth rate inside the mode-2 flutter window near alpha = 20. The bead count is chosen by measuring the
-// lumped chain's own discretization error (Richardson, N against 2N) against the tolerances.
+// growth rate inside the mode-2 flutter window near alpha = 20 (within 1%) and the same edges of the
+// flutter windows of modes 2 and 3 (within 1e-2 in alpha). The bead counts are chosen by measuring the
+// lumped chain's own discretization error (Richardson, N against 2N) against these tolerances.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "gyroscopic/GyroscopicSpectrum.hpp"
 #include "LumpedStates.hpp"
@@ -64,6 +66,50 @@ TEST(LumpedAgreement, GrowthRateInsideTheModeTwoWindowWithinOnePercent) {
   EXPECT_LT(lumped_error, 2e-3);
   EXPECT_LT(ancf_error, 1e-3);
   EXPECT_NEAR(beads.frequency, ancf.frequency, 1e-2 * ancf.frequency);
+}
+
+// alpha where the verdict changes between a and b (flutter at exactly one of them), to `tolerance`.
+template <class StateAt>
+double verdict_edge(const StateAt& state_at, double a, double b, double tolerance) {
+  const auto flutters = [&](double alpha) { return spectrum(state_at(alpha)).verdict == gyroscopic::Verdict::Flutter; };
+  const bool flutter_at_a = flutters(a);
+  EXPECT_NE(flutter_at_a, flutters(b)) << "no edge in [" << a << ", " << b << "]";
+  while (b - a > tolerance) {
+    const double middle = 0.5 * (a + b);
+    (flutters(middle) == flutter_at_a ? a : b) = middle;
+  }
+  return 0.5 * (a + b);
+}
+
+struct Edge {
+  int mode;
+  double below, above;  // a bracket from a scan of both models at steps of 0.5
+};
+
+// The window edges by bisection on each model's verdict to 1e-3. The lumped chain's edges move at second
+// order in 1/N (on 200 beads the start of mode 3's window lies 0.035 early): on 400 beads they agree with
+// the ANCF cable's within issue 12's 1e-2 (measured up to 9e-3), and the Richardson extrapolation from 200
+// and 400 beads agrees within 3e-3 (measured up to 7e-4, about the bisection's resolution).
+void expect_edges_agree(const std::vector<Edge>& edges) {
+  for (const Edge& edge : edges) {
+    const auto edge_of = [&](auto state_at) { return verdict_edge(state_at, edge.below, edge.above, 1e-3); };
+    const double ancf = edge_of([&](double alpha) { return testing::ancf_state(alpha, edge.mode, kElements); });
+    const double coarse = edge_of([&](double alpha) { return testing::lumped_state<3>(alpha, edge.mode, kBeads); });
+    const double fine = edge_of([&](double alpha) { return testing::lumped_state<3>(alpha, edge.mode, 2 * kBeads); });
+    const double extrapolated = fine + (fine - coarse) / 3.0;
+    std::printf("mode %d window edge: ANCF %d: %.4f; lumped %d: %.4f, %d: %.4f, extrapolated %.4f\n", edge.mode,
+                kElements, ancf, kBeads, coarse, 2 * kBeads, fine, extrapolated);
+    EXPECT_NEAR(fine, ancf, 1e-2) << edge.mode;
+    EXPECT_NEAR(extrapolated, ancf, 3e-3) << edge.mode;
+  }
+}
+
+TEST(LumpedAgreement, ModeTwoFlutterWindowEdgesWithinOneHundredth) {
+  expect_edges_agree({Edge{2, 19.0, 19.5}, Edge{2, 20.5, 21.0}});
+}
+
+TEST(LumpedAgreement, ModeThreeFlutterWindowEdgesWithinOneHundredth) {
+  expect_edges_agree({Edge{3, 51.5, 52.0}, Edge{3, 55.5, 56.0}});
 }
 
 }  // namespace
