@@ -16,7 +16,9 @@
 #include "common/Format.hpp"
 #include "common/Limits.hpp"
 #include "common/Progress.hpp"
+#include "gyroscopic/GyroscopicSweep.hpp"
 #include "report/GyroscopicReport.hpp"
+#include "report/GyroscopicSweepReport.hpp"
 #include "report/Json.hpp"
 #include "report/StabilityReport.hpp"
 
@@ -39,6 +41,7 @@ struct StabilityOptions {
   bool three_d = false;              // the chain in space: the gyroscopic spectrum of the planar equilibrium
   double damping = 0.0;              // --3d: gamma of D = gamma M, in sqrt(g/l), or 1/s with --omega
   std::string eigenvectors;          // --3d: the listed eigenvectors' shapes as CSV into this file
+  int threads = 0;                   // --3d sweep: branches computed at once (0: every core)
   double accuracy = ancf::seed_shooting_options().accuracy;  // of the shooting seed's y_free
   bool pointwise_strain = false;     // the locking-prone plain Green strain, for comparison
   bool json = false;
@@ -81,13 +84,20 @@ void print_warnings(const std::vector<std::string>& warnings) {
   for (const auto& w : warnings) std::cerr << "helicoseir: warning: " << w << '\n';
 }
 
+// SI input (a rate in rad/s): every rate is then in 1/s, the damping too.
+bool si_input(const StabilityOptions& o) { return o.input.si_given() || o.omega_max.has_value(); }
+
+gyroscopic::GyroscopicOptions spectrum_options(const StabilityOptions& o) {
+  gyroscopic::GyroscopicOptions g;
+  g.damping = si_input(o) ? o.damping * o.input.scales.time_scale() : o.damping;
+  g.eigenvalues = o.eigenvalues.value_or(g.eigenvalues);
+  g.validate();
+  return g;
+}
+
 int run_point_in_space(const StabilityOptions& o) {
-  report::GyroscopicReportSettings settings{.scales = o.input.scales, .si = o.input.si_given(),
-                                            .analysis = analysis_options(o), .gyroscopic = {}};
-  // With SI input every rate is in 1/s, the damping too.
-  settings.gyroscopic.damping = settings.si ? o.damping * o.input.scales.time_scale() : o.damping;
-  settings.gyroscopic.eigenvalues = o.eigenvalues.value_or(settings.gyroscopic.eigenvalues);
-  settings.gyroscopic.validate();
+  report::GyroscopicReportSettings settings{.scales = o.input.scales, .si = si_input(o),
+                                            .analysis = analysis_options(o), .gyroscopic = spectrum_options(o)};
   settings.gyroscopic.eigenvectors = !o.eigenvectors.empty();
   if (!o.eigenvectors.empty()) ensure_writable_file(o.eigenvectors);
   const gyroscopic::GyroscopicState p = report::analyze_gyroscopic_point(o.input.resolved_alpha(), *o.mode, settings);
@@ -109,12 +119,46 @@ int run_point(const StabilityOptions& o) {
   return 0;
 }
 
-int run_sweep(const StabilityOptions& o) {
+// The vertical state and the modes of --modes.
+std::vector<int> sweep_modes(const StabilityOptions& o) {
   const auto [first, last] = parse_mode_range(o.modes);
+  std::vector<int> modes{0};
+  for (int m = first; m <= last; ++m) modes.push_back(m);
+  return modes;
+}
+
+double sweep_alpha_max(const StabilityOptions& o) {
+  return o.omega_max ? o.input.alpha_from_si("--omega-max", *o.omega_max) : o.alpha_max;
+}
+
+int run_sweep_in_space(const StabilityOptions& o) {
+  gyroscopic::GyroscopicSweepOptions sweep;
+  sweep.modes = sweep_modes(o);
+  sweep.alpha_max = sweep_alpha_max(o);
+  sweep.threads = o.threads;
+  sweep.analysis = analysis_options(o);
+  sweep.spectrum = spectrum_options(o);
+  sweep.validate();
+  ensure_writable_directory(o.out);
+  OutputRun outputs(o.out);
+  const Progress progress(o.quiet);
+  progress.update("sweeping " + std::to_string(sweep.modes.size()) + " branches in space");
+  const gyroscopic::GyroscopicSweep result = gyroscopic::gyroscopic_sweep(sweep);
+  progress.update("writing figures");
+  const std::vector<std::string> written = report::write_spatial_outputs(o.out, result, sweep);
+  outputs.commit();  // before the exit 3 for failed states: the sweep writes everything
+  progress.finish();
+  std::cout << report::spatial_summary(result, o.out, written);
+  const std::string failed = report::spatial_failure_summary(result, o.out);
+  if (!failed.empty()) throw ConvergenceError(failed);
+  return 0;
+}
+
+int run_sweep(const StabilityOptions& o) {
+  if (o.three_d) return run_sweep_in_space(o);
   ancf::SweepOptions sweep;
-  sweep.modes.push_back(0);
-  for (int m = first; m <= last; ++m) sweep.modes.push_back(m);
-  sweep.alpha_max = o.omega_max ? o.input.alpha_from_si("--omega-max", *o.omega_max) : o.alpha_max;
+  sweep.modes = sweep_modes(o);
+  sweep.alpha_max = sweep_alpha_max(o);
   sweep.points = o.points;
   const report::StabilityReportSettings settings{.scales = o.input.scales, .analysis = analysis_options(o)};
   sweep.analysis = settings.analysis;
@@ -135,10 +179,6 @@ int run_stability(const StabilityOptions& o) {
   if (o.mode.has_value() == !o.modes.empty()) {
     throw InputError("give either --mode N (one equilibrium, with --alpha or --omega) or --modes N-M (a sweep "
                      "to --alpha-max)");
-  }
-  if (o.three_d && !o.mode) {
-    throw InputError("--3d takes one equilibrium: give --mode N with --alpha or --omega (the sweep in space, "
-                     "--modes, is not part of this version)");
   }
   return o.mode ? run_point(o) : run_sweep(o);
 }
@@ -187,10 +227,16 @@ void register_stability(CLI::App& app, Action& action) {
                                 "divergence");
   cmd->add_option("--damping", o->damping,
                   "--3d: damping gamma of D = gamma M relative to the rotating frame, 0 to 1000, in sqrt(g/l) "
-                  "(in 1/s with --omega); default 0")
-      ->transform(number_from_to(0.0, 1000.0, "0 to 1000 (sqrt(g/l), or 1/s with --omega)"))
+                  "(in 1/s with --omega or --omega-max); default 0")
+      ->transform(number_from_to(0.0, 1000.0, "0 to 1000 (sqrt(g/l), or 1/s with --omega or --omega-max)"))
       ->needs(three_d);
-  cmd->add_option("--eigenvectors", o->eigenvectors,
+  points->excludes(three_d);  // the sweep in space samples by its own step and refines
+  auto* threads = cmd->add_option("--threads", o->threads,
+                                  "--3d sweep: branches computed at once, 1 to 256 (default: every core); the "
+                                  "files are the same for any count")
+                      ->transform(integer_in(1, 256))
+                      ->needs(three_d);
+  auto* eigenvectors = cmd->add_option("--eigenvectors", o->eigenvectors,
                   "--3d: write the listed eigenvectors as CSV: k,re_lambda,im_lambda,s,x,y,z,dx_re,dy_re,dz_re,dx_im,"
                   "dy_im,dz_im per node (mass-normalized, see README)")
       ->needs(three_d);
@@ -201,8 +247,8 @@ void register_stability(CLI::App& app, Action& action) {
                     "one point: print one JSON object (eigenvalues in g/l, with --3d in sqrt(g/l); SI under \"si\")");
   auto* out = cmd->add_option("--out", o->out, "sweep: output folder, created if needed (default .)");
   // An option of the other form would be silently ignored: refuse it instead.
-  exclude_each_other({mode, cmd->get_option("--alpha"), cmd->get_option("--omega"), json},
-                     {modes, alpha_max, omega_max, points, out});
+  exclude_each_other({mode, cmd->get_option("--alpha"), cmd->get_option("--omega"), json, eigenvectors},
+                     {modes, alpha_max, omega_max, points, out, threads});
   cmd->add_flag("--quiet", o->quiet, "no progress on stderr");
   cmd->callback([o, &action] { action = [o] { return run_stability(*o); }; });
 }

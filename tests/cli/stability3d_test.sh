@@ -17,9 +17,13 @@ check "damping 1e309" 2 "--damping: 1e309 is out of range for a double .*; valid
 check "damping nan" 2 "--damping: 'nan' is not a number in decimal notation" -- stability --3d --mode 1 --alpha 5 --damping nan
 check "damping 1001" 2 "--damping: 1001 is out of range" -- stability --3d --mode 1 --alpha 5 --damping 1001
 check "damping without --3d" 2 "--damping requires --3d" -- stability --mode 1 --alpha 5 --damping 1
-check "3d sweep refused" 2 "--3d takes one equilibrium: give --mode N" -- stability --3d --modes 1-5
-check "3d sweep with out refused" 2 "--3d takes one equilibrium" -- stability --3d --modes 1-5 --out "$work/never"
-expect "3d sweep wrote nothing" test ! -e "$work/never"
+check "3d sweep threads 0" 2 "--threads: 0 is out of range; valid: an integer from 1 to 256" -- stability --3d --modes 1-2 --threads 0 --out "$work/never"
+check "3d sweep threads without --3d" 2 "--threads requires --3d" -- stability --modes 1-2 --threads 2 --out "$work/never"
+check "3d point ignores threads" 2 "excludes --threads" -- stability --3d --mode 1 --alpha 5 --threads 2
+check "3d sweep ignores points" 2 "--points excludes --3d" -- stability --3d --modes 1-2 --points 5 --out "$work/never"
+check "3d sweep ignores eigenvectors" 2 "excludes" -- stability --3d --modes 1-2 --eigenvectors "$work/v.csv" --out "$work/never"
+check "3d sweep damping nan" 2 "--damping: 'nan' is not a number" -- stability --3d --modes 1-2 --damping nan --out "$work/never"
+expect "3d sweep refused wrote nothing" test ! -e "$work/never"
 check "3d no rate" 2 "--alpha A" -- stability --3d --mode 1
 check "3d mode absent" 2 "mode 3 does not exist at alpha = 5" -- stability --3d --mode 3 --alpha 5
 check "3d eigenvalues 0" 2 "--eigenvalues: 0 is out of range; valid: an integer from 1 to 50" -- stability --3d --mode 1 --alpha 5 --eigenvalues 0
@@ -86,6 +90,29 @@ expect "eigenvectors rows" test "$(($(wc -l <"$work/vectors.csv") - 1))" -eq $((
 expect "eigenvectors top fixed" test "$(awk -F, '$4 == 0 && ($8 != 0 || $9 != 0 || $10 != 0 || $11 != 0 || $12 != 0 || $13 != 0)' "$work/vectors.csv" | wc -l)" -eq 0
 check "eigenvectors unwritable" 2 "cannot write" -- stability --3d --alpha 20 --mode 2 --eigenvectors /proc/none/v.csv
 check "eigenvectors without --3d" 2 "--eigenvectors requires --3d" -- stability --alpha 20 --mode 2 --eigenvectors "$work/v2.csv"
+
+# The sweep in space: modes 1-2 to alpha = 22 crosses mode 2's flutter window (about [19.388, 20.865], the
+# lumped model's bisection in tests/lumped to 1e-2); the files are identical for 1 and 2 threads; "wrote"
+# names every file written; --no-figures draws none and report.md links none; without --out the current folder.
+sweep() { "$bin" stability --3d --modes 1-2 --alpha-max 22 --quiet "$@"; }
+sweep --threads 1 --out "$work/s1" >"$work/s1.out" 2>"$work/s1.err"
+expect "sweep exit 0" test $? -eq 0
+sweep --threads 2 --out "$work/s2" >/dev/null 2>&1
+expect "sweep files for 1 and 2 threads identical" diff -r "$work/s1" "$work/s2"
+expect "windows header" test "$(head -1 "$work/s1/flutter_windows.csv")" = "mode,alpha_start,alpha_end,max_growth,alpha_at_max,frequency"
+expect "mode 2 window edges" awk -F, 'NR > 1 && $1 == 2 { n++; ok = $2 > 19.378 && $2 < 19.398 && $3 > 20.855 && $3 < 20.875 }
+  END { exit !(n == 1 && ok) }' "$work/s1/flutter_windows.csv"
+expect "stability3d.csv fixed columns" awk -F, '{ c[NF]++ } END { n = 0; for (k in c) n++; exit !(n == 1 && NF == 25) }' "$work/s1/stability3d.csv"
+expect "stability3d.csv verdicts" awk -F, 'NR > 1 && $4 != "stable" && $4 != "flutter" && $4 != "divergence" { bad++ } END { exit bad > 0 }' "$work/s1/stability3d.csv"
+listed() { sed -n 's/.*wrote [^{]*{\(.*\)}$/\1/p' "$1" | tr ',' '\n' | LC_ALL=C sort; }
+expect "wrote lists every file" test "$(listed "$work/s1.out")" = "$(ls -A "$work/s1" | LC_ALL=C sort)"
+expect "figures drawn" test -s "$work/s1/diagram_3d.png" -a -s "$work/s1/krein.svg" -a -s "$work/s1/growth_rate.png"
+sweep --out "$work/nofig" --no-figures >"$work/nofig.out" 2>/dev/null
+expect "no-figures: no png" test -z "$(find "$work/nofig" -name '*.png' -o -name '*.svg')"
+expect "no-figures: report links none" test -z "$(grep -F '.png' "$work/nofig/report.md")"
+expect "no-figures: wrote lists every file" test "$(listed "$work/nofig.out")" = "$(ls -A "$work/nofig" | LC_ALL=C sort)"
+mkdir -p "$work/cwd" && (cd "$work/cwd" && sweep >"$work/cwd.out" 2>/dev/null)
+expect "no --out: the current folder, said" test -s "$work/cwd/flutter_windows.csv" -a -n "$(grep -F 'wrote ./{' "$work/cwd.out")"
 
 # Same inputs, same bytes.
 json --alpha 20 --mode 2 >"$work/again.json"

@@ -3,6 +3,7 @@
 // (mode 1 stable, mode 2 flutter at alpha = 20, Kelvin-Tait-Chetaev with damping), SI only with SI input, and
 // the table is aligned.
 #include "report/GyroscopicReport.hpp"
+#include "report/GyroscopicSweepReport.hpp"
 
 #include <gtest/gtest.h>
 #include <gsl/gsl_sf_bessel.h>
@@ -13,6 +14,8 @@
 #include <vector>
 
 #include "common/Errors.hpp"
+#include "common/TestFiles.hpp"
+#include "output/Figure.hpp"
 #include "shooting/ShootingSolver.hpp"
 
 namespace helicoseir::report {
@@ -212,6 +215,111 @@ TEST(GyroscopicReport, EigenvectorCsvIsTheHangingChainMode) {
     EXPECT_NEAR(amplitude(r, 8), amplitude(r, 9), 2e-3 * free_end) << "s = " << r[3];
     EXPECT_LT(amplitude(r, 7), 2e-3 * free_end) << "s = " << r[3];
   }
+}
+
+// A hand-made sweep of mode 2 across one window [19.388, 20.865]: samples at 19, 19.5, 20, 21.
+gyroscopic::GyroscopicSweep window_sweep() {
+  const auto sample = [](double alpha, gyroscopic::Verdict v) {
+    gyroscopic::GyroscopicSample p{alpha, 0.1 * alpha, {}};
+    const bool flutter = v == gyroscopic::Verdict::Flutter;
+    p.spectrum.verdict = v;
+    p.spectrum.growth_rate = flutter ? 0.04 : 0.0;
+    p.spectrum.frequency = flutter ? 2.9 : 0.0;
+    p.spectrum.eigenvalues = {{-p.spectrum.growth_rate, 2.9}, {p.spectrum.growth_rate, 2.9}, {0.0, 3.6}};
+    p.spectrum.krein = flutter ? std::vector<int>{0, 0, 1} : std::vector<int>{-1, 1, 1};
+    return p;
+  };
+  using gyroscopic::Verdict;
+  gyroscopic::GyroscopicBranch branch;
+  branch.mode = 2;
+  branch.samples = {sample(19.0, Verdict::Stable), sample(19.5, Verdict::Flutter), sample(20.0, Verdict::Flutter),
+                    sample(21.0, Verdict::Stable)};
+  gyroscopic::FlutterWindow w;
+  w.mode = 2;
+  w.alpha_start = 19.388;
+  w.alpha_end = 20.865;
+  w.max_growth = 0.0438;
+  w.alpha_at_max = 20.0;
+  w.frequency = 2.892;
+  branch.windows = {w};
+  gyroscopic::GyroscopicSweep sweep;
+  sweep.branches = {branch};
+  return sweep;
+}
+
+std::vector<std::vector<std::string>> text_rows(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> row;
+    std::istringstream fields(line);
+    for (std::string f; std::getline(fields, f, ',');) row.push_back(f);
+    if (!line.empty() && line.back() == ',') row.emplace_back();
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+// The tables: the windows' header exactly as issue 12 gives it; stability3d.csv with one column count on every
+// row (missing eigenvalues empty), the flutter frequency only on flutter rows.
+TEST(GyroscopicSweepReport, TablesHaveFixedColumns) {
+  const gyroscopic::GyroscopicSweep sweep = window_sweep();
+  const auto windows = text_rows(flutter_windows_csv(sweep));
+  ASSERT_EQ(windows.size(), 2u);
+  EXPECT_EQ(flutter_windows_csv(sweep).substr(0, flutter_windows_csv(sweep).find('\n')),
+            "mode,alpha_start,alpha_end,max_growth,alpha_at_max,frequency");
+  EXPECT_EQ(windows[1][1], "19.388");
+  const auto rows = text_rows(stability3d_csv(sweep));
+  ASSERT_EQ(rows.size(), 5u);
+  for (const auto& row : rows) EXPECT_EQ(row.size(), 9u + 2u * kSweepFrequencies);
+  EXPECT_EQ(rows[0][9], "im_1");
+  EXPECT_EQ(rows[1][3], "stable");
+  EXPECT_EQ(rows[1][5], "");
+  EXPECT_EQ(rows[2][5], "2.9");
+  EXPECT_EQ(rows[2][13], "3.6");  // the third eigenvalue's imaginary part and Krein sign
+  EXPECT_EQ(rows[2][14], "1");
+  EXPECT_EQ(rows[2][15], "");     // no fourth eigenvalue listed
+}
+
+// The diagram changes style exactly at the window edges: a stable run to 19.388, a flutter run from there to
+// 20.865, a stable run after, each sharing its end points; the edges are marked at interpolated y_free.
+TEST(GyroscopicSweepReport, DiagramRunsSwitchAtTheWindowEdges) {
+  const output::Figure f = spatial_diagram_figure(window_sweep(), {});
+  ASSERT_EQ(f.data.size(), 2u);
+  std::vector<std::vector<std::string>> blocks;
+  std::istringstream in(f.data[0].content);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> block;
+  while (std::getline(in, line)) {
+    if (line.empty()) {
+      if (!block.empty()) blocks.push_back(block);
+      block.clear();
+    } else {
+      block.push_back(line);
+    }
+  }
+  const std::vector<std::vector<std::string>> expected = {
+      {"2,19,1.9,0", "2,19.388,1.9388,0"},
+      {"2,19.388,1.9388,1", "2,19.5,1.95,1", "2,20,2,1", "2,20.865,2.0865,1"},
+      {"2,20.865,2.0865,0", "2,21,2.1,0"}};
+  EXPECT_EQ(blocks, expected);
+  EXPECT_EQ(f.data[1].content, "mode,alpha,y_free\n2,19.388,1.9388\n2,20.865,2.0865\n");
+}
+
+// Without rendering: the data and scripts and report.md, which links no PNG; the list of written files is
+// exactly what is in the folder.
+TEST(GyroscopicSweepReport, WrittenFilesAreListed) {
+  const auto dir = test::fresh_dir("gyroscopic-sweep");
+  output::set_rendering(false);
+  const std::vector<std::string> written = write_spatial_outputs(dir, window_sweep(), {});
+  output::set_rendering(true);
+  std::vector<std::string> sorted = written;
+  std::sort(sorted.begin(), sorted.end());
+  EXPECT_EQ(sorted, test::names(dir));
+  EXPECT_EQ(test::read(dir / "report.md").find(".png"), std::string::npos);
+  EXPECT_NE(test::read(dir / "report.md").find("| 2 | 19.388 | 20.865 |"), std::string::npos);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
