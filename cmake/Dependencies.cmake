@@ -7,6 +7,8 @@ endfunction()
 
 find_package(Eigen3 3.3 QUIET NO_MODULE)
 helicoseir_require(Eigen3_FOUND "Eigen3" libeigen3-dev)
+# std::thread for the gyroscopic sweep's branches.
+find_package(Threads REQUIRED)
 find_package(GSL QUIET)
 helicoseir_require(GSL_FOUND "GSL" libgsl-dev)
 find_package(Boost 1.71 QUIET)

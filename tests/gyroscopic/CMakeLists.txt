@@ -1,1 +1,1 @@
-helicoseir_add_test(test_gyroscopic GyroscopicSpectrumTest.cpp GyroscopicStateTest.cpp)
+helicoseir_add_test(test_gyroscopic GyroscopicSpectrumTest.cpp GyroscopicStateTest.cpp GyroscopicSweepTest.cpp)

@@ -1,0 +1,162 @@
+// The sweep along the branches and its flutter windows, each edge and maximum checked by direct states.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "common/Errors.hpp"
+#include "gyroscopic/GyroscopicSweep.hpp"
+
+namespace helicoseir::gyroscopic {
+namespace {
+
+GyroscopicSweepOptions sweep_of(std::vector<int> modes, double alpha_max) {
+  GyroscopicSweepOptions o;
+  o.modes = std::move(modes);
+  o.alpha_max = alpha_max;
+  return o;
+}
+
+GyroscopicSweep run(const GyroscopicSweepOptions& o) {
+  const auto start = std::chrono::steady_clock::now();
+  GyroscopicSweep s = gyroscopic_sweep(o);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  for (const GyroscopicBranch& b : s.branches) {
+    std::printf("mode %d: %zu samples (%d refined, %d for edges and maxima), %zu failures, %.2f s total\n", b.mode,
+                b.samples.size(), b.refined_states, b.edge_states, b.failures.size(), seconds);
+    for (const BranchFailure& f : b.failures) std::printf("  failure at %.6f: %s\n", f.alpha, f.detail.c_str());
+    for (const FlutterWindow& w : b.windows) {
+      std::printf("  window [%.6f, %.6f] max growth %.6e at %.6f, frequency %.6f%s%s\n", w.alpha_start, w.alpha_end,
+                  w.max_growth, w.alpha_at_max, w.frequency, w.open_start ? " (open start)" : "",
+                  w.open_end ? " (open end)" : "");
+    }
+  }
+  return s;
+}
+
+Verdict verdict_at(double alpha, int mode, const ancf::AnalysisOptions& analysis) {
+  const GyroscopicState s = analyze_state(analysis, alpha, mode, {});
+  EXPECT_TRUE(s.converged()) << s.detail;
+  return s.spectrum.verdict;
+}
+
+// Mode 2 has one flutter window below alpha = 60 on the default mesh, mode 3 two (the lumped cross-check
+// has mode 2 [19.388, 20.865] and mode 3 [51.917, 55.953] on 400 beads; the narrower one of mode 3 near
+// alpha 30 is found here). Each edge is checked by direct states (analyze_state, with its own statics)
+// 1e-4 outside and inside it: the sweep brackets it to 1e-4, so the midpoint it reports is within 5e-5 and
+// the checks have a margin of 5e-5.
+TEST(GyroscopicSweep, FlutterWindowEdgesAreVerifiedByDirectStates) {
+  const GyroscopicSweepOptions o = sweep_of({2, 3}, 60.0);
+  const GyroscopicSweep s = run(o);
+  ASSERT_EQ(s.branches.size(), 2u);
+  ASSERT_EQ(s.branches[0].windows.size(), 1u);
+  ASSERT_EQ(s.branches[1].windows.size(), 2u);
+  for (const GyroscopicBranch& b : s.branches) {
+    EXPECT_EQ(b.status, BranchStatus::Converged) << b.mode;
+    for (const FlutterWindow& w : b.windows) {
+      EXPECT_FALSE(w.open_start || w.open_end);
+      EXPECT_EQ(verdict_at(w.alpha_start - 1e-4, b.mode, o.analysis), Verdict::Stable) << b.mode;
+      EXPECT_EQ(verdict_at(w.alpha_start + 1e-4, b.mode, o.analysis), Verdict::Flutter) << b.mode;
+      EXPECT_EQ(verdict_at(w.alpha_end - 1e-4, b.mode, o.analysis), Verdict::Flutter) << b.mode;
+      EXPECT_EQ(verdict_at(w.alpha_end + 1e-4, b.mode, o.analysis), Verdict::Stable) << b.mode;
+      // The growth at the maximum is that of a direct state there, to the projection's accuracy in the
+      // eigenvalue, 3e-6 |lambda| (ProjectionAgreesWithTheFullProblem; measured up to 1e-6 |lambda|, in the
+      // narrow window of mode 3, where the growth is 0.6% of |lambda|), and larger than 0.01 to either side.
+      const GyroscopicState peak = analyze_state(o.analysis, w.alpha_at_max, b.mode, {});
+      EXPECT_NEAR(peak.spectrum.growth_rate, w.max_growth, 3e-6 * w.frequency);
+      EXPECT_NEAR(peak.spectrum.frequency, w.frequency, 3e-6 * w.frequency);
+      for (double side : {-0.01, 0.01}) {
+        EXPECT_LT(analyze_state(o.analysis, w.alpha_at_max + side, b.mode, {}).spectrum.growth_rate, w.max_growth);
+      }
+    }
+  }
+  EXPECT_NEAR(s.branches[0].windows[0].alpha_start, 19.388, 1e-2);
+  EXPECT_NEAR(s.branches[0].windows[0].alpha_end, 20.865, 1e-2);
+  EXPECT_NEAR(s.branches[1].windows[1].alpha_start, 51.917, 1e-2);
+  EXPECT_NEAR(s.branches[1].windows[1].alpha_end, 55.953, 1e-2);
+}
+
+// Sampled ten times more coarsely than the default (8 steps of 2.66 from alpha_3 to 40, none of them in
+// the window), the sweep still finds mode 3's window near 30 (0.61 wide) by refining where the
+// Krein-opposite frequencies cross, with the same edges to 1e-4.
+TEST(GyroscopicSweep, RefinementFindsWindowsNarrowerThanTheStep) {
+  GyroscopicSweepOptions fine = sweep_of({3}, 40.0);
+  GyroscopicSweepOptions coarse = fine;
+  coarse.step = 3.0;
+  const GyroscopicSweep f = run(fine), c = run(coarse);
+  ASSERT_EQ(f.branches[0].windows.size(), 1u);
+  ASSERT_EQ(c.branches[0].windows.size(), 1u);
+  EXPECT_GT(c.branches[0].refined_states, 0);
+  EXPECT_NEAR(c.branches[0].windows[0].alpha_start, f.branches[0].windows[0].alpha_start, 1e-4);
+  EXPECT_NEAR(c.branches[0].windows[0].alpha_end, f.branches[0].windows[0].alpha_end, 1e-4);
+}
+
+bool same_samples(const GyroscopicBranch& x, const GyroscopicBranch& y) {
+  if (x.samples.size() != y.samples.size() || x.windows.size() != y.windows.size()) return false;
+  for (std::size_t k = 0; k < x.samples.size(); ++k) {
+    const GyroscopicSpectrum &a = x.samples[k].spectrum, &b = y.samples[k].spectrum;
+    if (x.samples[k].alpha != y.samples[k].alpha || a.eigenvalues != b.eigenvalues || a.krein != b.krein ||
+        a.max_real_part != b.max_real_part) {
+      return false;
+    }
+  }
+  for (std::size_t k = 0; k < x.windows.size(); ++k) {
+    const FlutterWindow &a = x.windows[k], &b = y.windows[k];
+    if (a.alpha_start != b.alpha_start || a.alpha_end != b.alpha_end || a.max_growth != b.max_growth ||
+        a.alpha_at_max != b.alpha_at_max || a.frequency != b.frequency) {
+      return false;
+    }
+  }
+  return true;
+}
+
+// One thread or two: the same samples and windows, bit for bit.
+TEST(GyroscopicSweep, ResultsAreIdenticalForAnyThreadCount) {
+  GyroscopicSweepOptions one = sweep_of({0, 1, 2}, 22.0);
+  one.step = 0.5;
+  one.threads = 1;
+  GyroscopicSweepOptions two = one;
+  two.threads = 2;
+  const GyroscopicSweep a = run(one), b = run(two);
+  ASSERT_EQ(a.branches.size(), b.branches.size());
+  for (std::size_t k = 0; k < a.branches.size(); ++k) EXPECT_TRUE(same_samples(a.branches[k], b.branches[k])) << k;
+  // The vertical state and mode 1 are stable throughout; mode 2 has its window.
+  EXPECT_TRUE(a.branches[0].windows.empty());
+  EXPECT_TRUE(a.branches[1].windows.empty());
+  EXPECT_EQ(a.branches[2].windows.size(), 1u);
+  for (const GyroscopicSample& s : a.branches[1].samples) EXPECT_EQ(s.spectrum.verdict, Verdict::Stable) << s.alpha;
+}
+
+// With damping relative to the rotating frame, Kelvin-Tait-Chetaev on every sampled state: the count of
+// eigenvalues with positive real part is the negative stiffness count (2 (n - 1) for mode n).
+TEST(GyroscopicSweep, DampedUnstableCountIsTheNegativeStiffnessCountEverywhere) {
+  GyroscopicSweepOptions o = sweep_of({1, 2, 3}, 45.0);
+  o.step = 1.0;
+  o.spectrum.damping = 0.5;
+  const GyroscopicSweep s = run(o);
+  for (const GyroscopicBranch& b : s.branches) {
+    EXPECT_FALSE(b.samples.empty());
+    for (const GyroscopicSample& sample : b.samples) {
+      EXPECT_EQ(sample.spectrum.unstable_count, sample.spectrum.negative_stiffness()) << b.mode << " " << sample.alpha;
+      EXPECT_EQ(sample.spectrum.negative_stiffness(), 2 * (b.mode - 1)) << b.mode << " " << sample.alpha;
+    }
+  }
+}
+
+TEST(GyroscopicSweep, RefusesOptionsOutOfRange) {
+  const auto refused = [](auto change) {
+    GyroscopicSweepOptions o;
+    change(o);
+    EXPECT_THROW(gyroscopic_sweep(o), InputError);
+  };
+  refused([](GyroscopicSweepOptions& o) { o.modes.clear(); });
+  refused([](GyroscopicSweepOptions& o) { o.modes = {-1}; });
+  refused([](GyroscopicSweepOptions& o) { o.alpha_max = 0.0; });
+  refused([](GyroscopicSweepOptions& o) { o.step = 0.0; });
+  refused([](GyroscopicSweepOptions& o) { o.edge_tolerance = 0.1; });
+  refused([](GyroscopicSweepOptions& o) { o.threads = -2; });
+}
+
+}  // namespace
+}  // namespace helicoseir::gyroscopic
