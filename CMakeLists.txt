@@ -19,6 +19,7 @@ if(HELICOSEIR_SANITIZE)
 endif()
 
 include(cmake/Dependencies.cmake)
+include(cmake/Python.cmake)
 include(GNUInstallDirs)
 
 include(cmake/Stages.cmake)
@@ -41,6 +42,9 @@ get_property(HELICOSEIR_STAGES GLOBAL PROPERTY HELICOSEIR_STAGES)
 list(TRANSFORM HELICOSEIR_STAGES PREPEND helicoseir_ OUTPUT_VARIABLE helicoseir_stage_targets)
 target_link_libraries(helicoseir_lib INTERFACE ${helicoseir_stage_targets})
 add_subdirectory(src/cli)
+if(HELICOSEIR_BUILD_PYTHON)
+  add_subdirectory(src/python)
+endif()
 
 if(HELICOSEIR_BUILD_TESTS)
   enable_testing()

@@ -7,7 +7,7 @@ function(helicoseir_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(stage common chain linear shooting continuation ancf gyroscopic dynamics compare output report cli bench)
+foreach(stage common chain linear shooting continuation ancf gyroscopic dynamics compare output report cli bench python)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)
     add_subdirectory(${stage})
   endif()

@@ -1,8 +1,7 @@
 #include "cli/PhysicalInput.hpp"
 
 #include "cli/Validators.hpp"
-#include "common/Errors.hpp"
-#include "common/Format.hpp"
+#include "common/RotationRate.hpp"
 
 namespace helicoseir::cli {
 
@@ -22,20 +21,10 @@ void PhysicalInput::add_options(CLI::App* command) {
   add_scale_options(command);
 }
 
-double PhysicalInput::resolved_alpha() const {
-  if (!alpha && !omega) throw InputError("give the rotation rate: --alpha A (dimensionless) or --omega W (rad/s)");
-  return alpha ? *alpha : alpha_from_si("--omega", *omega);
-}
+double PhysicalInput::resolved_alpha() const { return helicoseir::resolved_alpha(alpha, omega, scales); }
 
 double PhysicalInput::alpha_from_si(const std::string& option, double omega) const {
-  const double a = scales.alpha_from_omega(omega);
-  if (!(a <= kMaxAlpha)) {
-    throw InputError(option + " " + format_number(omega) + " rad/s is out of range: with l = " +
-                     format_number(scales.length) + " m and g = " + format_number(scales.gravity) +
-                     " m/s^2 it gives alpha = " + format_number(a, 6) + "; valid: 0 < omega <= " +
-                     format_number(scales.omega_from_alpha(kMaxAlpha), 6) + " rad/s (alpha <= 1e4)");
-  }
-  return a;
+  return helicoseir::alpha_from_si(scales, option, omega);
 }
 
 }  // namespace helicoseir::cli

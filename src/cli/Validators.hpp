@@ -19,6 +19,7 @@
 
 #include "common/Errors.hpp"
 #include "common/DecimalText.hpp"
+#include "common/OptionText.hpp"
 
 namespace helicoseir::cli {
 
@@ -41,7 +42,7 @@ CLI::Validator decimal_where(Predicate valid, const std::string& kind, const std
           case ParsedNumber::OutOfRange: return text + " is out of range" + representable + "; valid: " + range_text;
           case ParsedNumber::Ok: break;
         }
-        if (!valid(value)) return text + " is out of range; valid: " + range_text;
+        if (!valid(value)) return out_of_range_text(text, range_text);
         text = canonical_text(value);
         return {};
       },
@@ -70,23 +71,16 @@ inline CLI::Validator number_in(double low, double high, const std::string& rang
 
 // An integer from `low` to `high` inclusive.
 inline CLI::Validator integer_in(long long low, long long high) {
-  const std::string bounds = std::to_string(low) + " to " + std::to_string(high);
   return detail::decimal_where<long long>([low, high](long long v) { return v >= low && v <= high; },
-                                          "an integer", "an integer from " + bounds, bounds);
+                                          "an integer", integer_range_text(low, high),
+                                          std::to_string(low) + " to " + std::to_string(high));
 }
 
 // A range of modes "N" or "N-M" with low <= N <= M <= high (a string option, read by parse_mode_range).
 inline CLI::Validator mode_range(int low, int high) {
-  const std::string range_text =
-      "N or N-M with " + std::to_string(low) + " <= N <= M <= " + std::to_string(high);
   return CLI::Validator(
-      [low, high, range_text](const std::string& text) -> std::string {
-        const auto range = parse_integer_range(text);
-        if (!range) return "'" + text + "' is not a range of modes; valid: " + range_text;
-        if (range->first < low || range->second > high) return text + " is out of range; valid: " + range_text;
-        return {};
-      },
-      range_text);
+      [low, high](const std::string& text) -> std::string { return mode_range_problem(text, low, high).value_or(""); },
+      "N or N-M with " + std::to_string(low) + " <= N <= M <= " + std::to_string(high));
 }
 
 inline const CLI::Validator kPositive = number_above(0.0, "> 0");

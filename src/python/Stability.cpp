@@ -1,0 +1,181 @@
+// stability: one equilibrium's modal stability in the plane (as `helicoseir stability --mode`) or its
+// gyroscopic spectrum in space.
+#include <complex>
+#include <optional>
+#include <string>
+
+#include "ancf/StabilitySweep.hpp"
+#include "common/Errors.hpp"
+#include "common/Format.hpp"
+#include "common/Limits.hpp"
+#include "gyroscopic/GyroscopicSpectrum.hpp"
+#include "python/Bindings.hpp"
+#include "python/Input.hpp"
+#include "report/StabilityReport.hpp"
+
+namespace helicoseir::python {
+
+namespace {
+
+using namespace pybind11::literals;
+
+// The keywords of the mesh and the chain, as the command line's options of the same names.
+struct ChainKeywords {
+  std::optional<long long> elements;
+  double ea, ei;
+  std::optional<double> density;
+  long long eigenvalues;
+  double accuracy;
+  bool pointwise_strain;
+};
+
+ancf::AnalysisOptions analysis_options(const ChainKeywords& k, double alpha, const PhysicalScales& s) {
+  ancf::AnalysisOptions a;
+  a.elements = k.elements ? integer_in("--elements", *k.elements, 1, kMaxElements) : report::default_elements(alpha);
+  // With a density, EA (N) and EI (N m^2) are SI and scaled by mu g l and mu g l^3.
+  const double force = k.density ? number_above("--density", *k.density, 0.0, "> 0") * s.gravity * s.length : 1.0;
+  a.axial_stiffness = number_above("--ea", k.ea, 0.0, "> 0") / force;
+  a.bending_stiffness = number_at_least("--ei", k.ei, 0.0, ">= 0") / (force * s.length * s.length);
+  a.stability.eigenvalues = integer_in("--eigenvalues", k.eigenvalues, 1, 50);
+  a.shooting.accuracy = number_in("--accuracy", k.accuracy, 0.0, 1.0, "0 < accuracy <= 1");
+  if (k.pointwise_strain) a.discretization.strain_degree = ancf::Discretization::kPointwiseStrain;
+  a.validate();
+  return a;
+}
+
+// Locking of the default element is a numerical failure; with pointwise_strain it is what was asked for.
+void refuse_locking(const ancf::EquilibriumStability& r, bool pointwise_strain) {
+  if (pointwise_strain || !r.locking_suspected) return;
+  throw ConvergenceError("the ANCF equilibrium at alpha = " + format_number(r.alpha, 6) + ", mode " +
+                         std::to_string(r.mode) + " with " + std::to_string(r.elements) +
+                         " elements is not trustworthy: " + r.warnings.front());
+}
+
+// What both spaces report of the planar statics.
+py::dict statics_fields(const ancf::EquilibriumStability& r) {
+  return py::dict("alpha"_a = r.alpha, "mode"_a = r.mode, "elements"_a = r.elements, "y_free"_a = r.y_free,
+                  "y_free_shooting"_a = r.y_free_shooting, "x_free"_a = r.x_free, "min_tension"_a = r.min_tension,
+                  "max_tension_error"_a = r.max_tension_error, "newton_iterations"_a = r.newton_iterations,
+                  "warnings"_a = r.warnings);
+}
+
+py::object planar_record(const ancf::EquilibriumStability& r, const report::StabilityReportSettings& settings) {
+  py::dict d = statics_fields(r);
+  d["space"] = 2;
+  d["eigenvalues"] = array(r.modal.eigenvalues);
+  d["eigenvectors"] = matrix(r.modal.eigenvectors);
+  d["unstable_count"] = r.modal.unstable_count;
+  d["inertia_unstable_count"] = r.modal.inertia_unstable;
+  // The plane's K is symmetric: an unstable direction is a divergence, never a flutter.
+  d["verdict"] = r.modal.unstable_count > 0 ? "divergence" : "stable";
+  d["q"] = array(r.q);
+  d["si"] = from_json(report::point_json(r, settings)["si"]);
+  return record(d);
+}
+
+std::string verdict_name(gyroscopic::Verdict v) {
+  switch (v) {
+    case gyroscopic::Verdict::Stable: return "stable";
+    case gyroscopic::Verdict::Divergence: return "divergence";
+    case gyroscopic::Verdict::Flutter: return "flutter";
+  }
+  return "";
+}
+
+py::object spatial_record(const ancf::EquilibriumStability& r, const gyroscopic::GyroscopicSpectrum& g) {
+  py::dict d = statics_fields(r);
+  d["space"] = 3;
+  py::array_t<std::complex<double>> values(static_cast<py::ssize_t>(g.eigenvalues.size()), g.eigenvalues.data());
+  d["eigenvalues"] = values;
+  d["krein"] = g.krein;
+  d["unstable_count"] = g.unstable_count;
+  d["verdict"] = verdict_name(g.verdict);
+  d["growth_rate"] = g.growth_rate;
+  d["frequency"] = g.frequency;
+  d["max_real_part"] = g.max_real_part;
+  d["negative_in_plane"] = g.negative_in_plane;
+  d["negative_out_of_plane"] = g.negative_out_of_plane;
+  d["in_plane_stiffness"] = array(g.in_plane_stiffness);
+  d["out_of_plane_stiffness"] = array(g.out_of_plane_stiffness);
+  d["symmetry_removed"] = g.symmetry_removed;
+  d["q"] = array(r.q);
+  return record(d);
+}
+
+py::object in_plane(double alpha, int mode, const report::StabilityReportSettings& settings, bool pointwise_strain) {
+  ancf::EquilibriumStability r;
+  {
+    const py::gil_scoped_release released;
+    r = ancf::analyze_mode<2>(alpha, mode, settings.analysis);
+  }
+  refuse_locking(r, pointwise_strain);
+  return planar_record(r, settings);
+}
+
+py::object in_space(double alpha, int mode, const ancf::AnalysisOptions& analysis, double damping,
+                    bool pointwise_strain) {
+  gyroscopic::GyroscopicOptions options;
+  options.damping = damping;
+  options.validate();
+  ancf::EquilibriumStability r;
+  gyroscopic::GyroscopicSpectrum g;
+  {
+    const py::gil_scoped_release released;
+    r = ancf::analyze_mode<3>(alpha, mode, analysis);
+    g = gyroscopic::gyroscopic_spectrum(ancf::make_model<3>(alpha, analysis), r.q, options);
+  }
+  refuse_locking(r, pointwise_strain);
+  if (!g.converged()) throw ConvergenceError("the spectrum in space at alpha = " + format_number(alpha, 6) +
+                                             ", mode " + std::to_string(mode) + " failed: " + g.detail);
+  return spatial_record(r, g);
+}
+
+py::object stability(std::optional<double> alpha, long long mode, std::optional<double> omega, double length,
+                     double gravity, long long space, double damping, std::optional<long long> elements, double ea,
+                     double ei, std::optional<double> density, long long eigenvalues, double accuracy,
+                     bool pointwise_strain) {
+  const PhysicalScales s = scales(length, gravity);
+  const double a = rotation_alpha(alpha, omega, s);
+  const int n = integer_in("--mode", mode, 0, kMaxMode);
+  const int dimension = integer_in("--space", space, 2, 3);
+  const ChainKeywords k{elements, ea, ei, density, eigenvalues, accuracy, pointwise_strain};
+  const report::StabilityReportSettings settings{.scales = s, .analysis = analysis_options(k, a, s)};
+  if (dimension == 2) {
+    if (damping != 0.0) throw InputError("--damping: applies to the spectrum in space only (space=3)");
+    return in_plane(a, n, settings, pointwise_strain);
+  }
+  return in_space(a, n, settings.analysis, damping, pointwise_strain);
+}
+
+}  // namespace
+
+void bind_stability(py::module_& m) {
+  m.def("stability", &stability, py::arg("alpha") = py::none(), py::arg("mode") = 1, py::kw_only(),
+        py::arg("omega") = py::none(), py::arg("length") = 1.0, py::arg("gravity") = 9.81, py::arg("space") = 2,
+        py::arg("damping") = 0.0, py::arg("elements") = py::none(), py::arg("ea") = 1e6, py::arg("ei") = 0.0,
+        py::arg("density") = py::none(), py::arg("eigenvalues") = 6, py::arg("accuracy") = 1e-8,
+        py::arg("pointwise_strain") = false,
+        R"(stability(alpha=None, mode=1, *, omega=None, length=1.0, gravity=9.81, space=2, damping=0.0,
+          elements=None, ea=1e6, ei=0.0, density=None, eigenvalues=6, accuracy=1e-8, pointwise_strain=False)
+
+The stability of one relative equilibrium from the ANCF cable: the statics by Newton from the shooting
+shape, then in the plane (space=2, as `helicoseir stability --mode`) the lowest eigenvalues of
+K v = lambda M v, or in space (space=3) the spectrum of (lambda^2 M + lambda (G + damping M) + K) x = 0 with
+the rotation symmetry removed.
+
+alpha (0 < alpha <= 1e4) or omega (rad/s) with length (m) and gravity (m/s^2); mode: n >= 1, or 0 for the
+vertical state, at most 63. damping: gamma in sqrt(g/l), space=3 only. elements: 1 to 100000 (default 64,
+256 above alpha = 100). ea: EA/(mu g l) (default 1e6), ei: EI/(mu g l^3) (default 0); with density (kg/m)
+they are EA in N and EI in N m^2. eigenvalues: how many of the lowest (1 to 50). accuracy: of the shooting
+seed's y_free. pointwise_strain: the locking-prone plain Green strain, for comparison.
+Returns a record: alpha, mode, elements, space, the statics (y_free, y_free_shooting, x_free, min_tension,
+max_tension_error, newton_iterations, warnings, q: the discrete equilibrium), eigenvalues, unstable_count and
+verdict ("stable", "divergence" or "flutter"). In the plane: eigenvalues real in g/l, ascending,
+eigenvectors (columns, M-orthonormal), inertia_unstable_count, si (as `--json` prints it). In space:
+eigenvalues complex in sqrt(g/l), one of each conjugate pair, smallest modulus first; krein signs,
+growth_rate, frequency, max_real_part, negative_in_plane, negative_out_of_plane, the stiffness eigenvalues of
+each block and symmetry_removed.
+Releases the GIL. Raises InputError or ConvergenceError (e.g. locking, or statics that do not converge).)");
+}
+
+}  // namespace helicoseir::python

@@ -1,0 +1,266 @@
+"""The helicoseir module against the command line (same numbers to the last printed digit, same messages,
+same exit kinds), SI input, docstrings, and Ctrl-C during long calls."""
+import json
+import math
+import os
+import signal
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import helicoseir
+from conftest import printed, read_csv
+
+
+def test_critical_agrees_with_the_command_line(cli):
+    r = helicoseir.critical(7, length=2.0, gravity=9.8)
+    rows = cli.json("critical", "--modes", 7, "--length", 2, "--gravity", 9.8)
+    assert list(r.mode) == [row["mode"] for row in rows]
+    for name in ("j0", "alpha", "omega", "a2", "onset_coefficient", "onset_correction"):
+        assert [printed(v) for v in getattr(r, name)] == [row[name] for row in rows], name
+    # alpha_n = j0n^2 / 4 (the definition, not a stored table)
+    np.testing.assert_allclose(r.alpha, r.j0**2 / 4, rtol=1e-15)
+
+
+def test_critical_is_nan_where_the_command_line_prints_null(cli):
+    r = helicoseir.critical(64)
+    assert math.isnan(r.a2[63]) and not math.isnan(r.a2[62])  # alpha_64 > 1e4: no pitchfork
+    assert cli.json("critical", "--modes", 64)[63]["a2"] is None
+
+
+@pytest.mark.parametrize("args", [{"alpha": 20.0, "mode": 2}, {"alpha": 3.5, "mode": 1}])
+def test_solve_agrees_with_the_command_line(cli, tmp_path, args):
+    e = helicoseir.solve(**args, samples=51)
+    shape = tmp_path / "shape.csv"
+    j = cli.json("solve", "--alpha", args["alpha"], "--mode", args["mode"], "--samples", 51, "--shape", shape)
+    for name in ("alpha", "mode", "tau_free", "y_free", "x_free", "t_top", "phi_top_deg", "top_tension", "residual",
+                 "newton_iterations"):
+        assert printed(getattr(e, name)) == j[name], name
+    assert [printed(s) for s in e.nodes] == j["nodes"]
+    assert e.si is None
+    rows = read_csv(shape)
+    for name in ("s", "x", "y", "phi", "tension"):
+        assert [printed(v) for v in getattr(e, name)] == [float(row[name]) for row in rows], name
+
+
+def test_solve_si_input_is_the_dimensionless_solve(cli):
+    # omega = 12 rad/s, l = 1.02 m, g = 9.81 m/s^2: alpha = omega^2 l / g
+    e = helicoseir.solve(omega=12.0, mode=2, length=1.02)
+    assert e.alpha == 12.0**2 * 1.02 / 9.81
+    assert e.y_free == helicoseir.solve(alpha=e.alpha, mode=2).y_free
+    j = cli.json("solve", "--omega", 12, "--length", 1.02, "--mode", 2)
+    assert e.si == j["si"]
+    assert e.si["y_free_m"] == printed(e.y_free * 1.02)
+
+
+def test_diagram_agrees_with_the_command_line(cli, tmp_path):
+    d = helicoseir.diagram(modes="1-2", alpha_max=30.0, at=[20.0])
+    code, _, err = cli.run("--no-figures", "diagram", "--modes", "1-2", "--alpha-max", 30, "--at", 20, "--out",
+                           tmp_path, "--quiet")
+    assert code == 0, err
+    rows = read_csv(tmp_path / "branches.csv")
+    ours = [(b.mode, b.alpha[i], b.y_free[i], b.top_tension[i], b.step[i], b.newton_iterations[i])
+            for b in d.branches for i in range(len(b.alpha))]
+    assert [b.mode for b in d.branches] == [0, 1, 2]
+    assert len(ours) == len(rows)
+    for o, row in zip(ours, rows):
+        assert o[0] == int(row["mode"])
+        assert [printed(v) for v in o[1:]] == [float(row[k]) for k in
+                                               ("alpha", "y_free", "top_tension", "step", "newton_iterations")]
+    special = read_csv(tmp_path / "special_points.csv")
+    assert [(p.type, p.mode) for p in d.special_points] == [(row["type"], int(row["mode"])) for row in special]
+    for p, row in zip(d.special_points, special):
+        assert [printed(p.alpha), printed(p.y_free)] == [float(row["alpha"]), float(row["y_free"])]
+    # branch points detected on the vertical state, against the Bessel zeros (independent of the continuation)
+    # every one below alpha_max: alpha_1, alpha_2, alpha_3 = 18.72
+    bp = [p.alpha for p in d.special_points if p.type == "BP"]
+    np.testing.assert_allclose(bp, helicoseir.critical(3).alpha, rtol=1e-9)
+    uz = [p for p in d.special_points if p.type == "UZ"]
+    assert [p.mode for p in uz] == [1, 2] and all(len(p.s) == 201 for p in uz)
+    # a labelled point is the shooting solve at exactly that alpha
+    assert uz[1].y_free == pytest.approx(helicoseir.solve(alpha=20.0, mode=2).y_free, rel=1e-10)
+
+
+@pytest.mark.parametrize("modes", [2, (1, 2), "1-2"])
+def test_diagram_takes_modes_as_the_command_line_does(modes):
+    d = helicoseir.diagram(modes=modes, alpha_max=10.0)
+    assert [b.mode for b in d.branches][-1] == 2
+
+
+@pytest.mark.parametrize("alpha,mode", [(20.0, 2), (20.0, 0)])
+def test_planar_stability_agrees_with_the_command_line(cli, alpha, mode):
+    r = helicoseir.stability(alpha=alpha, mode=mode, elements=24)
+    j = cli.json("stability", "--alpha", alpha, "--mode", mode, "--elements", 24)
+    assert [printed(v) for v in r.eigenvalues] == j["eigenvalues"]
+    for name in ("unstable_count", "elements", "newton_iterations"):
+        assert getattr(r, name) == j[name], name
+    assert r.inertia_unstable_count == j["inertia_unstable_count"]
+    for name in ("y_free", "y_free_shooting", "x_free", "min_tension", "max_tension_error"):
+        assert printed(getattr(r, name)) == j[name], name
+    assert r.si == j["si"]
+    assert r.verdict == ("divergence" if j["unstable_count"] > 0 else "stable")
+    # the eigenvectors are those of the eigenvalues: M-orthonormal columns, one per eigenvalue
+    assert r.eigenvectors.shape == (r.q.shape[0], len(r.eigenvalues))
+
+
+def test_planar_stability_si_input(cli):
+    r = helicoseir.stability(omega=12.0, mode=2, elements=24)
+    j = cli.json("stability", "--omega", 12, "--mode", 2, "--elements", 24)
+    assert [printed(v) for v in r.eigenvalues] == j["eigenvalues"]
+    assert r.si == j["si"] and printed(r.alpha) == j["alpha"] == printed(144 / 9.81)
+
+
+def test_stability_in_space():
+    first = helicoseir.stability(alpha=20.0, mode=1, space=3, elements=24)
+    assert first.space == 3 and first.eigenvalues.dtype == np.complex128
+    # mode 1 is stable in space: undamped, every eigenvalue on the imaginary axis
+    assert first.verdict == "stable" and first.unstable_count == 0
+    assert np.max(np.abs(first.eigenvalues.real)) < 1e-9 * np.max(np.abs(first.eigenvalues))
+    # mode 2 at alpha = 20: a quadruple off the axis (flutter), growth rate its largest real part
+    second = helicoseir.stability(alpha=20.0, mode=2, space=3, elements=24)
+    assert second.verdict == "flutter" and second.unstable_count == 2
+    assert second.growth_rate == pytest.approx(np.max(second.eigenvalues.real), rel=1e-12)
+    # the in-plane negative stiffness is the planar analysis' divergence
+    assert second.negative_in_plane == helicoseir.stability(alpha=20.0, mode=2, elements=24).unstable_count
+    # Kelvin-Tait-Chetaev: with damping, as many unstable eigenvalues as negative stiffness directions,
+    # whether the undamped state was gyroscopically stabilized (mode 2 at alpha = 144/9.81) or not
+    for alpha, mode in ((144 / 9.81, 2), (20.0, 1), (20.0, 2)):
+        damped = helicoseir.stability(alpha=alpha, mode=mode, space=3, elements=24, damping=0.5)
+        assert damped.unstable_count == damped.negative_in_plane + damped.negative_out_of_plane, (alpha, mode)
+    assert helicoseir.stability(alpha=144 / 9.81, mode=2, space=3, elements=24).verdict == "stable"
+    damped = helicoseir.stability(alpha=20.0, mode=1, space=3, elements=24, damping=0.5)
+    assert damped.verdict == "stable" and np.all(damped.eigenvalues.real < 0)
+
+
+def messages_agree(cli, call, args):
+    with pytest.raises(helicoseir.InputError) as raised:
+        call()
+    code, message = cli.error(*args)
+    assert code == 2
+    assert str(raised.value) == message
+
+
+@pytest.mark.parametrize("call,args", [
+    (lambda: helicoseir.critical(0), ["critical", "--modes", 0]),
+    (lambda: helicoseir.solve(alpha=0.0), ["solve", "--alpha", 0]),
+    (lambda: helicoseir.solve(alpha=20000.0), ["solve", "--alpha", 20000]),
+    (lambda: helicoseir.solve(), ["solve"]),
+    (lambda: helicoseir.solve(omega=400.0), ["solve", "--omega", 400]),
+    (lambda: helicoseir.solve(alpha=5.0, mode=3), ["solve", "--alpha", 5, "--mode", 3]),
+    (lambda: helicoseir.solve(alpha=5.0, length=-1.0), ["solve", "--alpha", 5, "--length", -1]),
+    (lambda: helicoseir.diagram(modes="0-3"), ["diagram", "--modes", "0-3"]),
+    (lambda: helicoseir.diagram(modes="a"), ["diagram", "--modes", "a"]),
+    (lambda: helicoseir.diagram(modes=(1, 5), alpha_max=30.0), ["diagram", "--alpha-max", 30]),
+    (lambda: helicoseir.stability(alpha=5.0, mode=1, elements=0), ["stability", "--alpha", 5, "--mode", 1,
+                                                                   "--elements", 0]),
+    (lambda: helicoseir.stability(alpha=5.0, mode=64), ["stability", "--alpha", 5, "--mode", 64]),
+    (lambda: helicoseir.simulate(alpha=20.0, time=0.0), ["simulate", "--alpha", 20, "--time", 0]),
+    (lambda: helicoseir.simulate(omega=12.0, time=1.0, ea=1.0), ["simulate", "--omega", 12, "--time", 1, "--ea", 1]),
+])
+def test_bad_input_is_an_input_error_with_the_command_lines_message(cli, call, args):
+    messages_agree(cli, call, args)
+
+
+def test_input_error_is_a_value_error():
+    assert issubclass(helicoseir.InputError, ValueError)
+    with pytest.raises(ValueError):
+        helicoseir.solve(alpha=-1.0)
+
+
+def test_numerical_failure_is_a_convergence_error_with_the_diagnosis(cli):
+    # just above alpha_1 the amplitude inherits the rounding of alpha: an accuracy of 1e-12 cannot be reached
+    alpha = helicoseir.critical(1).alpha[0] * (1 + 1e-9)
+    with pytest.raises(helicoseir.ConvergenceError) as raised:
+        helicoseir.solve(alpha=alpha, accuracy=1e-12)
+    code, message = cli.error("solve", "--alpha", repr(alpha), "--accuracy", 1e-12)
+    assert code == 3 and str(raised.value) == message
+    assert issubclass(helicoseir.ConvergenceError, RuntimeError)
+
+
+def test_simulate_agrees_with_the_command_line(cli, tmp_path):
+    r = helicoseir.simulate(omega=12.0, mode=2, time=0.1, elements=8)
+    code, _, err = cli.run("simulate", "--omega", 12, "--mode", 2, "--time", 0.1, "--elements", 8, "--no-gif",
+                           "--out", tmp_path, "--quiet")
+    assert code == 0, err
+    history = read_csv(tmp_path / "history.csv")
+    h = r.history
+    assert len(h.t) == len(history) == 11
+    for ours, name in ((h.t, "t_s"), (h.x_free, "x_free_m"), (h.y_free, "y_free_m"), (h.energy, "energy_J"),
+                       (h.unstable_amplitude, "unstable_amplitude")):
+        assert [printed(v) for v in ours] == [float(row[name]) for row in history], name
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    clock = ("wall_seconds", "setup_seconds", "real_time_factor")  # times of the run, not results
+    assert {k: v for k, v in r.summary.items() if k not in clock} == {k: v for k, v in summary.items() if k not in clock}
+    assert set(clock) <= set(r.summary)
+    # trajectory.csv draws each configuration with points between the nodes: the nodes are among them
+    trajectory = read_csv(tmp_path / "trajectory.csv")
+    per_configuration = len(trajectory) // len(r.trajectory.t)
+    every = (per_configuration - 1) // 8
+    first = trajectory[:per_configuration:every]
+    assert [printed(v) for v in r.trajectory.positions[0, :, 0]] == [float(row["x_m"]) for row in first]
+    assert r.trajectory.positions.shape == (len(r.trajectory.t), 9, 2)
+
+
+def interrupted_after(seconds, call):
+    """Runs `call` with Ctrl-C (SIGINT) arriving `seconds` later from another thread; returns how long it took
+    to end with KeyboardInterrupt, which it must do before completing."""
+    timer = threading.Timer(seconds, lambda: os.kill(os.getpid(), signal.SIGINT))
+    completed = False
+    start = time.monotonic()
+    timer.start()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            call()
+            completed = True
+            time.sleep(60)  # a late signal ends this sleep, and the test fails below
+    finally:
+        timer.cancel()
+    assert not completed, "the call completed before Ctrl-C arrived: give it more work"
+    return time.monotonic() - start
+
+
+LONG_DIAGRAM = {"modes": "1-30", "alpha_max": 3000.0}  # about 1.8 s alone on a 2-core machine
+
+
+def test_ctrl_c_interrupts_a_long_diagram():
+    alone = time.monotonic()
+    helicoseir.diagram(**LONG_DIAGRAM)
+    alone = time.monotonic() - alone
+    took = interrupted_after(0.3, lambda: helicoseir.diagram(**LONG_DIAGRAM))
+    assert took < 0.3 + 0.25 * alone, (took, alone)  # the hook runs after every continuation step
+    assert helicoseir.solve(alpha=20.0, mode=2).mode == 2  # the module works on after it
+
+
+def test_ctrl_c_interrupts_a_long_simulation():
+    # 1000 s of 64 elements take about 20 s (30 s of 32 elements: 0.2 s); the hook runs every 20 steps
+    took = interrupted_after(0.5, lambda: helicoseir.simulate(omega=12.0, time=1000.0, elements=64))
+    assert took < 3.0
+
+
+def test_long_calls_release_the_gil():
+    ticks = []
+    done = threading.Event()
+
+    def count():
+        while not done.is_set():
+            ticks.append(1)
+            time.sleep(0.001)
+
+    counter = threading.Thread(target=count)
+    counter.start()
+    try:
+        start = time.monotonic()
+        helicoseir.diagram(**LONG_DIAGRAM)
+        took = time.monotonic() - start
+    finally:
+        done.set()
+        counter.join()
+    assert len(ticks) > 0.2 * took / 0.001, (len(ticks), took)
+
+
+@pytest.mark.parametrize("name", ["critical", "solve", "diagram", "stability", "simulate"])
+def test_every_function_has_a_docstring_with_units_defaults_and_returns(name):
+    doc = getattr(helicoseir, name).__doc__
+    assert doc.startswith(name + "(") and "Returns" in doc and "Raises" in doc
