@@ -12,6 +12,7 @@
 #include "common/Format.hpp"
 #include "common/Progress.hpp"
 #include "report/Json.hpp"
+#include "report/RunLimits.hpp"
 #include "report/SimulationReport.hpp"
 
 namespace helicoseir::cli {
@@ -35,33 +36,8 @@ struct SimulateOptions {
 };
 namespace fs = std::filesystem;
 constexpr double kSampleInterval = 0.01;   // s between history samples
-// EA / (mu g l): below 10 the chain stretches by more than a tenth; above 1e9 the static Newton solve
-// stalls in round-off (1.3e10 failed) and the step shrinks (1.3e16 took 2 million steps per second).
-constexpr double kMinStiffness = 10.0, kMaxStiffness = 1e9;
-constexpr const char* kStiffnessRange = "10 to 1e9";
-
-void check_stiffness(const SimulateOptions& o) {
-  const double ratio = o.ea / (o.density * o.input.scales.gravity * o.input.scales.length);
-  if (ratio >= kMinStiffness && ratio <= kMaxStiffness) return;
-  throw InputError("--ea " + format_number(o.ea) + " N with --density " + format_number(o.density) + " kg/m, l = " +
-                   format_number(o.input.scales.length) + " m and g = " + format_number(o.input.scales.gravity) +
-                   " m/s^2 give EA / (mu g l) = " + format_number(ratio, 3) + "; valid: " + kStiffnessRange +
-                   " (the paper's steel chain: 1.3e5)");
-}
-
-void check_work(const SimulateOptions& o, const dynamics::ChainSimulationOptions& r) {
-  const dynamics::WorkEstimate work = dynamics::estimate_work(r);
-  if (work.affordable) return;
-  throw InputError("--time " + format_number(o.time) + " s with --elements " + std::to_string(o.elements) +
-                   " needs at least " + std::to_string(work.minimal_steps) + " steps (one per " +
-                   format_number(r.control.max_step) + " s at the largest) of " + std::to_string(o.elements) +
-                   " elements; valid: steps x elements <= " + format_number(0.5 * r.limits.max_element_steps, 3) +
-                   ": shorten --time or use fewer --elements");
-}
-
 dynamics::ChainSimulationOptions run_options(const SimulateOptions& o) {
   const double alpha = o.input.resolved_alpha();
-  check_stiffness(o);
   dynamics::ChainSimulationOptions r;
   r.cable.length = o.input.scales.length;
   r.cable.density = o.density;
@@ -69,6 +45,7 @@ dynamics::ChainSimulationOptions run_options(const SimulateOptions& o) {
   r.cable.bending_stiffness = 0.0;
   r.cable.gravity = o.input.scales.gravity;
   r.cable.omega = o.input.scales.omega_from_alpha(alpha);
+  report::check_stiffness(r.cable);
   r.cable.validate();
   r.elements = o.elements;
   r.mode = o.mode;
@@ -76,7 +53,7 @@ dynamics::ChainSimulationOptions run_options(const SimulateOptions& o) {
   r.duration = o.time;
   r.perturbation = o.perturb;
   r.sample_interval = kSampleInterval;
-  check_work(o, r);
+  report::check_work(r);
   dynamics::validate(r);
   return r;
 }
@@ -130,7 +107,7 @@ void register_simulate(CLI::App& app, Action& action) {
       ->transform(number_from_to(-0.5, 0.5, "-0.5 to 0.5 (a fraction of l)"));
   cmd->add_option("--density", o->density,
                   "linear density mu in kg/m, 1e-6 to 1e6 (default 0.0785: steel, A = 1e-5 m^2); "
-                  "EA / (mu g l) must lie in " + std::string(kStiffnessRange))
+                  "EA / (mu g l) must lie in " + std::string(report::kStiffnessRatioRange))
       ->transform(number_from_to(1e-6, 1e6, "1e-6 to 1e6 kg/m"));
   cmd->add_option("--ea", o->ea, "axial stiffness EA in N, 1e-3 to 1e12 (default 1e5: E = 1e10 Pa, A = 1e-5 m^2)")
       ->transform(number_from_to(1e-3, 1e12, "1e-3 to 1e12 N"));

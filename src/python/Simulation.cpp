@@ -4,11 +4,10 @@
 #include <string>
 
 #include "chain/PaperCases.hpp"
-#include "common/Errors.hpp"
-#include "common/Format.hpp"
 #include "dynamics/Simulation.hpp"
 #include "python/Bindings.hpp"
 #include "python/Input.hpp"
+#include "report/RunLimits.hpp"
 #include "report/SimulationReport.hpp"
 
 namespace helicoseir::python {
@@ -25,26 +24,6 @@ struct RunKeywords {
   double perturb, density, ea;
 };
 
-// EA / (mu g l): the command line's bounds (below 10 the chain stretches by more than a tenth; above 1e9
-// the statics stall in round-off).
-void check_stiffness(const RunKeywords& k, const PhysicalScales& s) {
-  const double ratio = k.ea / (k.density * s.gravity * s.length);
-  if (ratio >= 10.0 && ratio <= 1e9) return;
-  throw InputError("--ea " + format_number(k.ea) + " N with --density " + format_number(k.density) + " kg/m, l = " +
-                   format_number(s.length) + " m and g = " + format_number(s.gravity) + " m/s^2 give EA / (mu g l) = " +
-                   format_number(ratio, 3) + "; valid: 10 to 1e9 (the paper's steel chain: 1.3e5)");
-}
-
-void check_work(const RunKeywords& k, const dynamics::ChainSimulationOptions& r) {
-  const dynamics::WorkEstimate work = dynamics::estimate_work(r);
-  if (work.affordable) return;
-  throw InputError("--time " + format_number(k.time) + " s with --elements " + std::to_string(r.elements) +
-                   " needs at least " + std::to_string(work.minimal_steps) + " steps (one per " +
-                   format_number(r.control.max_step) + " s at the largest) of " + std::to_string(r.elements) +
-                   " elements; valid: steps x elements <= " + format_number(0.5 * r.limits.max_element_steps, 3) +
-                   ": shorten --time or use fewer --elements");
-}
-
 dynamics::ChainSimulationOptions run_options(const RunKeywords& k, double alpha, const PhysicalScales& s) {
   dynamics::ChainSimulationOptions r;
   r.mode = integer_in("--mode", k.mode, 1, 1000);
@@ -54,14 +33,14 @@ dynamics::ChainSimulationOptions run_options(const RunKeywords& k, double alpha,
   r.perturbation = number_from_to("--perturb", k.perturb, -0.5, 0.5, "-0.5 to 0.5 (a fraction of l)");
   r.cable.density = number_from_to("--density", k.density, 1e-6, 1e6, "1e-6 to 1e6 kg/m");
   r.cable.axial_stiffness = number_from_to("--ea", k.ea, 1e-3, 1e12, "1e-3 to 1e12 N");
-  check_stiffness(k, s);
   r.cable.length = s.length;
   r.cable.bending_stiffness = 0.0;
   r.cable.gravity = s.gravity;
   r.cable.omega = s.omega_from_alpha(alpha);
+  report::check_stiffness(r.cable);
   r.cable.validate();
   r.sample_interval = 0.01;  // s between history samples, as the command line's
-  check_work(k, r);
+  report::check_work(r);
   dynamics::validate(r);
   return r;
 }

@@ -8,9 +8,9 @@
 #include "common/Errors.hpp"
 #include "common/Format.hpp"
 #include "common/Limits.hpp"
-#include "gyroscopic/GyroscopicSpectrum.hpp"
 #include "python/Bindings.hpp"
 #include "python/Input.hpp"
+#include "report/GyroscopicReport.hpp"
 #include "report/StabilityReport.hpp"
 
 namespace helicoseir::python {
@@ -24,7 +24,7 @@ struct ChainKeywords {
   std::optional<long long> elements;
   double ea, ei;
   std::optional<double> density;
-  long long eigenvalues;
+  std::optional<long long> eigenvalues;  // default: 6 in the plane, 12 in space
   double accuracy;
   bool pointwise_strain;
 };
@@ -36,7 +36,7 @@ ancf::AnalysisOptions analysis_options(const ChainKeywords& k, double alpha, con
   const double force = k.density ? number_above("--density", *k.density, 0.0, "> 0") * s.gravity * s.length : 1.0;
   a.axial_stiffness = number_above("--ea", k.ea, 0.0, "> 0") / force;
   a.bending_stiffness = number_at_least("--ei", k.ei, 0.0, ">= 0") / (force * s.length * s.length);
-  a.stability.eigenvalues = integer_in("--eigenvalues", k.eigenvalues, 1, 50);
+  a.stability.eigenvalues = k.eigenvalues ? integer_in("--eigenvalues", *k.eigenvalues, 1, 50) : 6;
   a.shooting.accuracy = number_in("--accuracy", k.accuracy, 0.0, 1.0, "0 < accuracy <= 1");
   if (k.pointwise_strain) a.discretization.strain_degree = ancf::Discretization::kPointwiseStrain;
   a.validate();
@@ -73,23 +73,15 @@ py::object planar_record(const ancf::EquilibriumStability& r, const report::Stab
   return record(d);
 }
 
-std::string verdict_name(gyroscopic::Verdict v) {
-  switch (v) {
-    case gyroscopic::Verdict::Stable: return "stable";
-    case gyroscopic::Verdict::Divergence: return "divergence";
-    case gyroscopic::Verdict::Flutter: return "flutter";
-  }
-  return "";
-}
-
-py::object spatial_record(const ancf::EquilibriumStability& r, const gyroscopic::GyroscopicSpectrum& g) {
-  py::dict d = statics_fields(r);
+py::object spatial_record(const report::GyroscopicPoint& p, const report::GyroscopicReportSettings& settings) {
+  const gyroscopic::GyroscopicSpectrum& g = p.spectrum;
+  py::dict d = statics_fields(p.statics);
   d["space"] = 3;
-  py::array_t<std::complex<double>> values(static_cast<py::ssize_t>(g.eigenvalues.size()), g.eigenvalues.data());
-  d["eigenvalues"] = values;
+  d["eigenvalues"] = py::array_t<std::complex<double>>(static_cast<py::ssize_t>(g.eigenvalues.size()), g.eigenvalues.data());
+  d["eigenvectors"] = matrix(g.eigenvectors);
   d["krein"] = g.krein;
   d["unstable_count"] = g.unstable_count;
-  d["verdict"] = verdict_name(g.verdict);
+  d["verdict"] = report::verdict_name(g.verdict);
   d["growth_rate"] = g.growth_rate;
   d["frequency"] = g.frequency;
   d["max_real_part"] = g.max_real_part;
@@ -98,7 +90,10 @@ py::object spatial_record(const ancf::EquilibriumStability& r, const gyroscopic:
   d["in_plane_stiffness"] = array(g.in_plane_stiffness);
   d["out_of_plane_stiffness"] = array(g.out_of_plane_stiffness);
   d["symmetry_removed"] = g.symmetry_removed;
-  d["q"] = array(r.q);
+  d["q"] = array(p.statics.q);
+  const nlohmann::ordered_json j = report::gyroscopic_json(p, settings);
+  d["warnings"] = report::gyroscopic_warnings(p, settings);
+  d["si"] = settings.si ? from_json(j["si"]) : py::none();
   return record(d);
 }
 
@@ -112,39 +107,45 @@ py::object in_plane(double alpha, int mode, const report::StabilityReportSetting
   return planar_record(r, settings);
 }
 
-py::object in_space(double alpha, int mode, const ancf::AnalysisOptions& analysis, double damping,
-                    bool pointwise_strain) {
-  gyroscopic::GyroscopicOptions options;
-  options.damping = damping;
-  options.validate();
-  ancf::EquilibriumStability r;
-  gyroscopic::GyroscopicSpectrum g;
+py::object in_space(double alpha, int mode, report::GyroscopicReportSettings& settings, double damping,
+                    std::optional<long long> eigenvalues, bool pointwise_strain) {
+  // With SI input every rate is in 1/s, the damping too (as stability --3d --omega).
+  settings.gyroscopic.damping = settings.si ? damping * settings.scales.time_scale() : damping;
+  if (eigenvalues) settings.gyroscopic.eigenvalues = static_cast<int>(*eigenvalues);
+  settings.gyroscopic.eigenvectors = true;
+  settings.gyroscopic.validate();
+  report::GyroscopicPoint p;
   {
     const py::gil_scoped_release released;
-    r = ancf::analyze_mode<3>(alpha, mode, analysis);
-    g = gyroscopic::gyroscopic_spectrum(ancf::make_model<3>(alpha, analysis), r.q, options);
+    p = report::analyze_gyroscopic_point(alpha, mode, settings);
   }
-  refuse_locking(r, pointwise_strain);
-  if (!g.converged()) throw ConvergenceError("the spectrum in space at alpha = " + format_number(alpha, 6) +
-                                             ", mode " + std::to_string(mode) + " failed: " + g.detail);
-  return spatial_record(r, g);
+  refuse_locking(p.statics, pointwise_strain);
+  if (!p.spectrum.converged()) {
+    throw ConvergenceError("the spectrum in space of mode " + std::to_string(mode) + " at alpha = " +
+                           format_number(p.statics.alpha, 6) + " failed: " + report::spectrum_failure_text(p.spectrum) +
+                           "; other --elements may help");
+  }
+  return spatial_record(p, settings);
 }
 
 py::object stability(std::optional<double> alpha, long long mode, std::optional<double> omega, double length,
                      double gravity, long long space, double damping, std::optional<long long> elements, double ea,
-                     double ei, std::optional<double> density, long long eigenvalues, double accuracy,
+                     double ei, std::optional<double> density, std::optional<long long> eigenvalues, double accuracy,
                      bool pointwise_strain) {
   const PhysicalScales s = scales(length, gravity);
   const double a = rotation_alpha(alpha, omega, s);
   const int n = integer_in("--mode", mode, 0, kMaxMode);
-  const int dimension = integer_in("--space", space, 2, 3);
+  if (space != 2 && space != 3) throw InputError("space: " + std::to_string(space) + " is neither 2 (the plane) nor 3");
+  number_from_to("--damping", damping, 0.0, 1000.0, "0 to 1000 (sqrt(g/l), or 1/s with --omega)");
   const ChainKeywords k{elements, ea, ei, density, eigenvalues, accuracy, pointwise_strain};
-  const report::StabilityReportSettings settings{.scales = s, .analysis = analysis_options(k, a, s)};
-  if (dimension == 2) {
-    if (damping != 0.0) throw InputError("--damping: applies to the spectrum in space only (space=3)");
+  if (space == 2) {
+    if (damping != 0.0) throw InputError("--damping requires --3d");
+    const report::StabilityReportSettings settings{.scales = s, .analysis = analysis_options(k, a, s)};
     return in_plane(a, n, settings, pointwise_strain);
   }
-  return in_space(a, n, settings.analysis, damping, pointwise_strain);
+  report::GyroscopicReportSettings settings{
+      .scales = s, .si = omega.has_value(), .analysis = analysis_options(k, a, s), .gyroscopic = {}};
+  return in_space(a, n, settings, damping, eigenvalues, pointwise_strain);
 }
 
 }  // namespace
@@ -153,10 +154,10 @@ void bind_stability(py::module_& m) {
   m.def("stability", &stability, py::arg("alpha") = py::none(), py::arg("mode") = 1, py::kw_only(),
         py::arg("omega") = py::none(), py::arg("length") = 1.0, py::arg("gravity") = 9.81, py::arg("space") = 2,
         py::arg("damping") = 0.0, py::arg("elements") = py::none(), py::arg("ea") = 1e6, py::arg("ei") = 0.0,
-        py::arg("density") = py::none(), py::arg("eigenvalues") = 6, py::arg("accuracy") = 1e-8,
+        py::arg("density") = py::none(), py::arg("eigenvalues") = py::none(), py::arg("accuracy") = 1e-8,
         py::arg("pointwise_strain") = false,
         R"(stability(alpha=None, mode=1, *, omega=None, length=1.0, gravity=9.81, space=2, damping=0.0,
-          elements=None, ea=1e6, ei=0.0, density=None, eigenvalues=6, accuracy=1e-8, pointwise_strain=False)
+          elements=None, ea=1e6, ei=0.0, density=None, eigenvalues=None, accuracy=1e-8, pointwise_strain=False)
 
 The stability of one relative equilibrium from the ANCF cable: the statics by Newton from the shooting
 shape, then in the plane (space=2, as `helicoseir stability --mode`) the lowest eigenvalues of
@@ -164,17 +165,20 @@ K v = lambda M v, or in space (space=3) the spectrum of (lambda^2 M + lambda (G 
 the rotation symmetry removed.
 
 alpha (0 < alpha <= 1e4) or omega (rad/s) with length (m) and gravity (m/s^2); mode: n >= 1, or 0 for the
-vertical state, at most 63. damping: gamma in sqrt(g/l), space=3 only. elements: 1 to 100000 (default 64,
+vertical state, at most 63. damping: gamma of D = gamma M relative to the rotating frame, space=3 only,
+0 to 1000, in sqrt(g/l), or in 1/s with omega. elements: 1 to 100000 (default 64,
 256 above alpha = 100). ea: EA/(mu g l) (default 1e6), ei: EI/(mu g l^3) (default 0); with density (kg/m)
-they are EA in N and EI in N m^2. eigenvalues: how many of the lowest (1 to 50). accuracy: of the shooting
+they are EA in N and EI in N m^2. eigenvalues: how many of the lowest are listed (1 to 50; default 6 in
+the plane, 12 and every unstable one in space). accuracy: of the shooting
 seed's y_free. pointwise_strain: the locking-prone plain Green strain, for comparison.
 Returns a record: alpha, mode, elements, space, the statics (y_free, y_free_shooting, x_free, min_tension,
 max_tension_error, newton_iterations, warnings, q: the discrete equilibrium), eigenvalues, unstable_count and
 verdict ("stable", "divergence" or "flutter"). In the plane: eigenvalues real in g/l, ascending,
 eigenvectors (columns, M-orthonormal), inertia_unstable_count, si (as `--json` prints it). In space:
-eigenvalues complex in sqrt(g/l), one of each conjugate pair, smallest modulus first; krein signs,
+eigenvalues complex in sqrt(g/l), one of each conjugate pair, smallest modulus first; eigenvectors
+(complex columns in the model's coordinates, x^H M x = 1); krein signs,
 growth_rate, frequency, max_real_part, negative_in_plane, negative_out_of_plane, the stiffness eigenvalues of
-each block and symmetry_removed.
+each block, symmetry_removed, and si (as `--3d --json` prints it) with omega, else None.
 Releases the GIL. Raises InputError or ConvergenceError (e.g. locking, or statics that do not converge).)");
 }
 

@@ -22,3 +22,12 @@ add_test(NAME python.example_figure
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_example.py
     ${PROJECT_SOURCE_DIR}/analysis/python/diagram_and_data.py ${CMAKE_CURRENT_BINARY_DIR}/example)
 set_tests_properties(python.example_figure PROPERTIES ENVIRONMENT "${helicoseir_python_env}" TIMEOUT 900)
+
+# cmake --install (into a staging root) puts the module on the interpreter's path under the install prefix.
+# Not in the sanitizer build, whose module needs the sanitizer runtime preloaded.
+if(NOT HELICOSEIR_SANITIZE)
+  add_test(NAME python.install_location
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_install.py ${PROJECT_BINARY_DIR}
+      ${CMAKE_INSTALL_PREFIX} ${HELICOSEIR_PYTHON_INSTALL_DIR} ${CMAKE_CURRENT_BINARY_DIR}/staged)
+  set_tests_properties(python.install_location PROPERTIES TIMEOUT 300)
+endif()

@@ -3,7 +3,10 @@ same exit kinds), SI input, docstrings, and Ctrl-C during long calls."""
 import json
 import math
 import os
+import pathlib
 import signal
+import subprocess
+import sys
 import threading
 import time
 
@@ -112,6 +115,28 @@ def test_planar_stability_si_input(cli):
     assert r.si == j["si"] and printed(r.alpha) == j["alpha"] == printed(144 / 9.81)
 
 
+@pytest.mark.parametrize("keywords,args", [
+    ({"alpha": 20.0, "mode": 2}, ["--alpha", 20, "--mode", 2]),
+    ({"alpha": 20.0, "mode": 0, "damping": 0.3}, ["--alpha", 20, "--mode", 0, "--damping", 0.3]),
+    ({"omega": 12.0, "mode": 2, "damping": 10.0}, ["--omega", 12, "--mode", 2, "--damping", 10]),
+])
+def test_stability_in_space_agrees_with_the_command_line(cli, keywords, args):
+    r = helicoseir.stability(**keywords, space=3, elements=24)
+    j = cli.json("stability", *args, "--3d", "--elements", 24)
+    assert [[printed(v.real), printed(v.imag)] for v in r.eigenvalues] == j["eigenvalues"]
+    for name in ("verdict", "unstable_count", "negative_in_plane", "negative_out_of_plane", "krein", "elements",
+                 "symmetry_removed", "warnings"):
+        assert getattr(r, name) == j[name], name
+    assert printed(r.growth_rate) == j["max_real_part"]
+    assert r.si == j.get("si")
+    # one eigenvector per listed eigenvalue in the coordinates of the model in space (those of q), scaled as
+    # the library states: its largest component real and positive
+    x = r.eigenvectors
+    assert x.dtype == np.complex128 and x.shape == (r.q.shape[0], len(r.eigenvalues))
+    largest = x[np.argmax(np.abs(x), axis=0), np.arange(x.shape[1])]
+    assert np.all(largest.real > 0) and np.all(largest.imag == 0)
+
+
 def test_stability_in_space():
     first = helicoseir.stability(alpha=20.0, mode=1, space=3, elements=24)
     assert first.space == 3 and first.eigenvalues.dtype == np.complex128
@@ -156,6 +181,10 @@ def messages_agree(cli, call, args):
     (lambda: helicoseir.stability(alpha=5.0, mode=1, elements=0), ["stability", "--alpha", 5, "--mode", 1,
                                                                    "--elements", 0]),
     (lambda: helicoseir.stability(alpha=5.0, mode=64), ["stability", "--alpha", 5, "--mode", 64]),
+    (lambda: helicoseir.stability(alpha=20.0, mode=2, damping=1.0), ["stability", "--alpha", 20, "--mode", 2,
+                                                                     "--damping", 1]),
+    (lambda: helicoseir.stability(alpha=20.0, mode=2, space=3, damping=-1.0),
+     ["stability", "--alpha", 20, "--mode", 2, "--3d", "--damping", -1]),
     (lambda: helicoseir.simulate(alpha=20.0, time=0.0), ["simulate", "--alpha", 20, "--time", 0]),
     (lambda: helicoseir.simulate(omega=12.0, time=1.0, ea=1.0), ["simulate", "--omega", 12, "--time", 1, "--ea", 1]),
 ])
@@ -264,3 +293,25 @@ def test_long_calls_release_the_gil():
 def test_every_function_has_a_docstring_with_units_defaults_and_returns(name):
     doc = getattr(helicoseir, name).__doc__
     assert doc.startswith(name + "(") and "Returns" in doc and "Raises" in doc
+
+
+def test_the_readme_example_prints_what_its_comments_say():
+    """The README's "From Python" example, run as pasted: each printed line against the numbers (to the digits
+    shown) or the word before the colon of its comment."""
+    readme = (pathlib.Path(__file__).resolve().parents[2] / "README.md").read_text()
+    block = readme.split("## From Python", 1)[1].split("```python\n", 1)[1].split("```", 1)[0]
+    printing = [line for line in block.splitlines() if line.startswith("print(")]
+    assert len(block.splitlines()) == 5 and len(printing) == 3
+    run = subprocess.run([sys.executable, "-c", block], capture_output=True, text=True, check=True)
+    printed_lines = run.stdout.replace("[", " ").replace("]", " ").splitlines()
+    assert len(printed_lines) == 3
+    for line, output in zip(printing, printed_lines):
+        said = line.split("#", 1)[1].split(":")[0].split()  # "# 0.2573 1.0: what they are"
+        got = output.split()
+        assert len(said) == len(got), (line, output)
+        for s_, g in zip(said, got):
+            if s_.isalpha():
+                assert g == s_
+            else:
+                digits = len(s_.split(".")[1])
+                assert round(float(g), digits) == float(s_), (line, output)
