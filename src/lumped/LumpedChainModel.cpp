@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <string>
 
@@ -281,7 +282,7 @@ typename LumpedChainModel<Dim>::Vector LumpedChainModel<Dim>::beads_on_curve(con
 // The discrete analogue of the continuum's shooting: hung from its free end at radius y_free, each spring
 // carries the loads of the beads below it (their weight and centrifugal force) along itself, stretched by
 // that tension, which places the bead above it. Every bead is then in equilibrium; the chain is one only
-// if it reaches the axis at the top (returned: the top's radius; q translated so that the top's x is 0).
+// if it reaches the axis at the top (returned: the top's radius; q translated so that the top is at 0).
 template <int Dim>
 double LumpedChainModel<Dim>::hang_from_free_end(double y_free, Vector& q) const {
   q = Vector::Zero(dof());
@@ -293,7 +294,9 @@ double LumpedChainModel<Dim>::hang_from_free_end(double y_free, Vector& q) const
     const double t = carried.norm();
     r -= spring_length_ * (1.0 + t / chain_.axial_stiffness) / t * carried;
   }
-  for (int j = 0; j < beads_; ++j) q[Dim * j] -= r[0];
+  // Translated so that the top is at the origin: the springs keep their lengths and directions exactly,
+  // and a top radius off the axis changes only the centrifugal loads, by omega^2 m times that radius.
+  for (int j = 0; j < beads_; ++j) q.template segment<2>(Dim * j) -= r;
   return r[1];
 }
 
@@ -311,15 +314,22 @@ typename LumpedChainModel<Dim>::Vector LumpedChainModel<Dim>::from_equilibrium(c
   // The discrete equilibrium lies O(h^2) from the continuum curve, and a Newton step of that size moves
   // the stiff springs' lengths by its square times EA / h, which the statics' line search refuses: the
   // start is therefore the discrete equilibrium itself, by the secant method on the free-end radius from
-  // the continuum's. Where the secant fails (far from any discrete equilibrium) the beads on the curve.
+  // the continuum's, to the round-off of hanging N beads. A root on the other side of the axis or far
+  // inside (the vertical state, y = 0, is a root too) is not this branch's: then, as where the secant
+  // fails, the beads on the curve.
   const double l = chain_.length;
+  const double tolerance = 8.0 * std::numeric_limits<double>::epsilon() * beads_ * l;
+  const double continuum = l * e.y_free;
   Vector q;
-  double y0 = l * e.y_free, y1 = y0 + 1e-6 * l;
+  double y0 = continuum, y1 = continuum + 1e-6 * l;
   double f0 = hang_from_free_end(y0, q);
   for (int iteration = 0; iteration < 50; ++iteration) {
     const double f1 = hang_from_free_end(y1, q);
-    if (!std::isfinite(f1)) break;
-    if (std::abs(f1) <= 1e-14 * l) return q;
+    if (!std::isfinite(f1) || f1 == f0) break;
+    if (std::abs(f1) <= tolerance) {
+      if (y1 * continuum > 0.0 && std::abs(y1) >= 0.25 * std::abs(continuum)) return q;
+      break;
+    }
     const double next = y1 - f1 * (y1 - y0) / (f1 - f0);
     y0 = y1;
     f0 = f1;

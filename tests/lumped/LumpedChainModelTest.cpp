@@ -16,6 +16,7 @@
 
 #include "ancf/DiscreteModel.hpp"
 #include "ancf/ModalStability.hpp"
+#include "ancf/StaticSolver.hpp"
 #include "common/Errors.hpp"
 #include "dynamics/GeneralizedAlpha.hpp"
 #include "dynamics/RotatingChain.hpp"
@@ -152,6 +153,24 @@ TYPED_TEST(LumpedModel, UndampedDynamicsConserveTheRotatingFrameEnergy) {
   }
   std::printf("lumped %dD: largest relative energy drift over 200 steps: %.3e\n", TypeParam::kDimension, drift);
   EXPECT_LT(drift, 1e-3);
+}
+
+// The start from a continuum equilibrium is the discrete equilibrium itself (hung from the free end at the
+// secant's radius): the statics accept it without a Newton step, on coarse and fine chains, for modes 1-4.
+TEST(LumpedModel, StartFromTheContinuumIsTheDiscreteEquilibrium) {
+  const shooting::ContinuumReference continuum;
+  for (int mode = 1; mode <= 4; ++mode) {
+    const double alpha = 1.3 * continuum.critical_alpha(mode);
+    const shooting::Equilibrium e = shooting::ShootingSolver().solve(alpha, mode);
+    for (int beads : {30, 400}) {
+      const LumpedChainModel<3> model(chain::dimensionless_chain(alpha), beads);
+      const Eigen::VectorXd start = model.from_equilibrium(e);
+      const ancf::StaticSolution statics = ancf::solve_static(model, start);
+      EXPECT_EQ(statics.iterations, 0) << mode << " " << beads << ": residual " << statics.residual;
+      EXPECT_NEAR(model.free_end_position(start)[1], e.y_free, 0.05 * e.y_free) << mode << " " << beads;
+      EXPECT_EQ(model.free_end_position(start)[2], 0.0);
+    }
+  }
 }
 
 TEST(LumpedModel, RefusesBendingStiffnessAndBadBeadCounts) {
