@@ -73,9 +73,9 @@ py::object planar_record(const ancf::EquilibriumStability& r, const report::Stab
   return record(d);
 }
 
-py::object spatial_record(const report::GyroscopicPoint& p, const report::GyroscopicReportSettings& settings) {
+py::object spatial_record(const gyroscopic::GyroscopicState& p, const report::GyroscopicReportSettings& settings) {
   const gyroscopic::GyroscopicSpectrum& g = p.spectrum;
-  py::dict d = statics_fields(p.statics);
+  py::dict d = statics_fields(p.planar);
   d["space"] = 3;
   d["eigenvalues"] = py::array_t<std::complex<double>>(static_cast<py::ssize_t>(g.eigenvalues.size()), g.eigenvalues.data());
   d["eigenvectors"] = matrix(g.eigenvectors);
@@ -90,7 +90,7 @@ py::object spatial_record(const report::GyroscopicPoint& p, const report::Gyrosc
   d["in_plane_stiffness"] = array(g.in_plane_stiffness);
   d["out_of_plane_stiffness"] = array(g.out_of_plane_stiffness);
   d["symmetry_removed"] = g.symmetry_removed;
-  d["q"] = array(p.statics.q);
+  d["q"] = array(p.q);
   const nlohmann::ordered_json j = report::gyroscopic_json(p, settings);
   d["warnings"] = report::gyroscopic_warnings(p, settings);
   d["si"] = settings.si ? from_json(j["si"]) : py::none();
@@ -114,17 +114,12 @@ py::object in_space(double alpha, int mode, report::GyroscopicReportSettings& se
   if (eigenvalues) settings.gyroscopic.eigenvalues = static_cast<int>(*eigenvalues);
   settings.gyroscopic.eigenvectors = true;
   settings.gyroscopic.validate();
-  report::GyroscopicPoint p;
+  gyroscopic::GyroscopicState p;
   {
     const py::gil_scoped_release released;
-    p = report::analyze_gyroscopic_point(alpha, mode, settings);
+    p = report::analyze_gyroscopic_point(alpha, mode, settings);  // failures thrown as stability --3d's
   }
-  refuse_locking(p.statics, pointwise_strain);
-  if (!p.spectrum.converged()) {
-    throw ConvergenceError("the spectrum in space of mode " + std::to_string(mode) + " at alpha = " +
-                           format_number(p.statics.alpha, 6) + " failed: " + report::spectrum_failure_text(p.spectrum) +
-                           "; other --elements may help");
-  }
+  refuse_locking(p.planar, pointwise_strain);
   return spatial_record(p, settings);
 }
 

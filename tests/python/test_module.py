@@ -120,9 +120,10 @@ def test_planar_stability_si_input(cli):
     ({"alpha": 20.0, "mode": 0, "damping": 0.3}, ["--alpha", 20, "--mode", 0, "--damping", 0.3]),
     ({"omega": 12.0, "mode": 2, "damping": 10.0}, ["--omega", 12, "--mode", 2, "--damping", 10]),
 ])
-def test_stability_in_space_agrees_with_the_command_line(cli, keywords, args):
+def test_stability_in_space_agrees_with_the_command_line(cli, tmp_path, keywords, args):
     r = helicoseir.stability(**keywords, space=3, elements=24)
-    j = cli.json("stability", *args, "--3d", "--elements", 24)
+    shapes = tmp_path / "eigenvectors.csv"
+    j = cli.json("stability", *args, "--3d", "--elements", 24, "--eigenvectors", shapes)
     assert [[printed(v.real), printed(v.imag)] for v in r.eigenvalues] == j["eigenvalues"]
     for name in ("verdict", "unstable_count", "negative_in_plane", "negative_out_of_plane", "krein", "elements",
                  "symmetry_removed", "warnings"):
@@ -135,6 +136,15 @@ def test_stability_in_space_agrees_with_the_command_line(cli, keywords, args):
     assert x.dtype == np.complex128 and x.shape == (r.q.shape[0], len(r.eigenvalues))
     largest = x[np.argmax(np.abs(x), axis=0), np.arange(x.shape[1])]
     assert np.all(largest.real > 0) and np.all(largest.imag == 0)
+    # --eigenvectors writes each node's displacement: node i >= 1 holds coordinates 3 + 6 (i - 1) + (0, 1, 2)
+    # (position; the top's position is fixed, its 3 slope coordinates come first)
+    rows = read_csv(shapes)
+    assert len(rows) == 25 * len(r.eigenvalues)
+    for row_number, row in enumerate(rows):
+        k, node = int(row["k"]) - 1, row_number % 25
+        ours = x[3 + 6 * (node - 1):6 * node, k] if node > 0 else np.zeros(3)
+        assert [printed(v) for v in ours.real] == [float(row[c]) for c in ("dx_re", "dy_re", "dz_re")], row_number
+        assert [printed(v) for v in ours.imag] == [float(row[c]) for c in ("dx_im", "dy_im", "dz_im")], row_number
 
 
 def test_stability_in_space():
