@@ -1,5 +1,5 @@
-// `helicoseir simulate`: the damped rotating-frame dynamics of the ANCF chain started at an equilibrium
-// form (paper section 4, Figs. 4 and 5); its files are built in report/SimulationReport.
+// `helicoseir simulate`: the rotating-frame dynamics of the ANCF chain started at an equilibrium form, in the
+// plane (paper section 4, Figs. 4 and 5) or in space (--3d); its files are built in report/SimulationReport.
 #include <iostream>
 #include <string>
 
@@ -30,6 +30,8 @@ struct SimulateOptions {
   double ea = chain::kPaperChain.axial_stiffness;  // N
   double frame_interval = 0.05; // s between the overlaid positions of frames.png
   bool gif = true;              // animation.gif
+  bool space = false;           // --3d: CableModel<3> with the Coriolis forces
+  bool out_of_plane = false;    // --out-of-plane: displace along the lowest out-of-plane stiffness mode
   std::string out = "simulation";
   bool quiet = false;
 };
@@ -86,20 +88,45 @@ dynamics::ChainSimulationOptions run_options(const SimulateOptions& o) {
   return r;
 }
 
+dynamics::SpatialSimulationOptions space_options(const SimulateOptions& o) {
+  if (o.out_of_plane && o.perturb == 0.0) {
+    throw InputError("--out-of-plane needs --perturb EPS with EPS != 0; valid: -0.5 to 0.5 (a fraction of l)");
+  }
+  if (o.perturb != 0.0 && !o.out_of_plane) {
+    throw InputError("--3d --perturb " + format_number(o.perturb) + " needs a direction: add --out-of-plane");
+  }
+  dynamics::SpatialSimulationOptions r;
+  r.run = run_options(o);
+  r.start = o.out_of_plane ? dynamics::SpatialStart::OutOfPlane : dynamics::SpatialStart::Rest;
+  r.scheme = dynamics::default_scheme(r.run);
+  return r;
+}
+
 int run_simulate(const SimulateOptions& o) {
+  if (o.out_of_plane && !o.space) throw InputError("--out-of-plane is a direction in space: add --3d");
   const dynamics::ChainSimulationOptions run = run_options(o);
+  const dynamics::SpatialSimulationOptions space = o.space ? space_options(o) : dynamics::SpatialSimulationOptions{};
   const fs::path dir(o.out);
   ensure_writable_directory(dir);
   OutputRun outputs(dir);
   const Progress progress(o.quiet);
   const std::string cap = std::to_string(dynamics::estimate_work(run).step_cap);
-  const dynamics::ChainSimulation r = dynamics::simulate_chain(run, [&](double t, long steps) {
+  const auto report_progress = [&](double t, long steps) {
     progress.update("simulate: t = " + format_number(t, 3) + " of " + format_number(o.time, 3) + " s, " +
                     std::to_string(steps) + " steps (cap " + cap + ")");
-  });
-  progress.finish();
-  const report::SimulationFiles files =
-      report::write_simulation_outputs(dir, run, r, {.frame_interval = o.frame_interval, .gif = o.gif});
+  };
+  const report::SimulationReportSettings settings{.frame_interval = o.frame_interval, .gif = o.gif};
+  const auto simulate_and_write = [&]() -> report::SimulationFiles {
+    if (o.space) {
+      const dynamics::SpatialSimulation r = dynamics::simulate_in_space(space, report_progress);
+      progress.finish();
+      return report::write_spatial_outputs(dir, space, r, settings);
+    }
+    const dynamics::ChainSimulation r = dynamics::simulate_chain(run, report_progress);
+    progress.finish();
+    return report::write_simulation_outputs(dir, run, r, settings);
+  };
+  const report::SimulationFiles files = simulate_and_write();
   for (const std::string& note : files.notes) std::cerr << "helicoseir: note: " << note << '\n';
   outputs.commit();
   std::cout << report::dump(files.summary);
@@ -143,6 +170,13 @@ void register_simulate(CLI::App& app, Action& action) {
                   "s between the overlaid positions in frames.png, 0.01 to 1000 (default 0.05; at most 201 "
                   "positions, a longer run shows them farther apart)")
       ->transform(number_from_to(0.01, 1000.0, "0.01 to 1000 s"));
+  cmd->add_flag("--3d", o->space,
+                "the chain in space: Coriolis forces, centrifugal load normal to the axis, the gyroscopic "
+                "spectrum's prediction; below a damping of sqrt(g/l) (3.1 1/s for l = 1 m) with the midpoint rule at a "
+                "fixed step (no numerical dissipation), above with generalized-alpha; adds top_view.png and timing.json");
+  cmd->add_flag("--out-of-plane", o->out_of_plane,
+                "with --3d and --perturb EPS: start at the discrete equilibrium displaced by EPS * l (mass-weighted "
+                "RMS) along its lowest out-of-plane stiffness mode");
   cmd->add_flag("!--no-gif", o->gif, "skip animation.gif");
   cmd->add_option("--out", o->out, "output folder (created if needed; default ./simulation)");
   cmd->add_flag("--quiet", o->quiet, "no progress on stderr");

@@ -1,4 +1,5 @@
 helicoseir_add_stage(dynamics
   SOURCES MechanicalSystem.cpp GeneralizedAlpha.cpp Integrator.cpp RotatingChain.cpp Simulation.cpp
-  DEPENDS common chain shooting ancf
+          SpatialSimulation.cpp
+  DEPENDS common chain shooting ancf gyroscopic
   LIBRARIES Eigen3::Eigen)

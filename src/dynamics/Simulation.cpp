@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <sstream>
 
@@ -64,6 +65,20 @@ UnstableDirection lowest_mode(const SimulatedModel& model, const Vector& q) {
 }
 
 }  // namespace
+
+IntegrationStats integrate_run(GeneralizedAlpha& stepper, State& state, const ChainSimulationOptions& o,
+                               const WorkEstimate& work, const Observer& sample, const ProgressCallback& progress,
+                               long fixed_steps) {
+  long steps = -1;  // the observer sees the start state first
+  const Observer observe = [&](const State& s) {
+    sample(s);
+    ++steps;
+    if (steps >= work.step_cap && s.t < o.duration) stop_at_step_cap(o, work, s.t);
+    if (progress && steps % kProgressSteps == 0) progress(s.t, steps);
+  };
+  return fixed_steps > 0 ? integrate_fixed(stepper, state, o.duration, fixed_steps, observe)
+                         : integrate_adaptive(stepper, state, o.duration, o.control, observe);
+}
 
 void validate(const ChainSimulationOptions& o) {
   const auto reject = [](const std::string& what) { throw InputError(what); };
@@ -149,16 +164,36 @@ ChainSimulationOptions paper_case(int mode) {
   throw InputError(m.str());
 }
 
-Vector shooting_shape(const SimulatedModel& model, int mode, const shooting::ShootingOptions& options) {
+template <ancf::DiscreteChainModel Model>
+Vector shooting_shape(const Model& model, int mode, const shooting::ShootingOptions& options) {
   const shooting::ShootingSolver solver(options);
   // Shape samples much denser than the nodes, so that interpolating them adds nothing to the mesh error.
   const int samples = std::max(401, 16 * model.elements() + 1);
   return model.from_equilibrium(solver.solve(model.chain().alpha(), mode, samples));
 }
 
-Vector discrete_equilibrium(const SimulatedModel& model, int mode, const shooting::ShootingOptions& options) {
+template <ancf::DiscreteChainModel Model>
+Vector discrete_equilibrium(const Model& model, int mode, const shooting::ShootingOptions& options) {
   return ancf::solve_static(model, shooting_shape(model, mode, options)).q;
 }
+
+template <ancf::DiscreteChainModel Model>
+StartForms start_forms(const Model& model, const ChainSimulationOptions& o) {
+  StartForms f;
+  f.shooting = shooting_shape(model, o.mode, o.shooting);
+  f.equilibrium = ancf::solve_static(model, f.shooting).q;
+  f.y_free_equilibrium = free_end_radius(model, f.equilibrium);
+  const Vector first_form = o.mode == 1 ? f.equilibrium : discrete_equilibrium(model, 1, o.shooting);
+  f.y_free_mode1 = std::abs(free_end_radius(model, first_form));
+  return f;
+}
+
+template StartForms start_forms(const ancf::CableModel<2>&, const ChainSimulationOptions&);
+template StartForms start_forms(const ancf::CableModel<3>&, const ChainSimulationOptions&);
+template Vector shooting_shape(const ancf::CableModel<2>&, int, const shooting::ShootingOptions&);
+template Vector shooting_shape(const ancf::CableModel<3>&, int, const shooting::ShootingOptions&);
+template Vector discrete_equilibrium(const ancf::CableModel<2>&, int, const shooting::ShootingOptions&);
+template Vector discrete_equilibrium(const ancf::CableModel<3>&, int, const shooting::ShootingOptions&);
 
 ChainSimulation simulate_chain(const ChainSimulationOptions& o, const ProgressCallback& progress) {
   validate(o);
@@ -170,11 +205,11 @@ ChainSimulation simulate_chain(const ChainSimulationOptions& o, const ProgressCa
   const double l = o.cable.length;
 
   result.start_mode = o.mode;
-  const Vector plain_start = shooting_shape(model, o.mode, o.shooting);
-  result.start_equilibrium = ancf::solve_static(model, plain_start).q;
-  result.y_free_start_equilibrium = free_end_radius(model, result.start_equilibrium);
-  const Vector first_form = o.mode == 1 ? result.start_equilibrium : discrete_equilibrium(model, 1, o.shooting);
-  result.y_free_mode1 = std::abs(free_end_radius(model, first_form));
+  StartForms forms = start_forms(model, o);
+  const Vector& plain_start = forms.shooting;
+  result.start_equilibrium = std::move(forms.equilibrium);
+  result.y_free_start_equilibrium = forms.y_free_equilibrium;
+  result.y_free_mode1 = forms.y_free_mode1;
 
   const UnstableDirection direction = lowest_mode(model, result.start_equilibrium);
   result.lowest_eigenvalue = direction.lambda;
@@ -201,14 +236,8 @@ ChainSimulation simulate_chain(const ChainSimulationOptions& o, const ProgressCa
     result.samples.push_back(
         {s.t, total_energy(system, s), end[0], end[1], projector.dot(s.q - result.start_equilibrium)});
   });
-  long steps = -1;  // the observer sees the start state first
   const Clock::time_point integration_start = Clock::now();
-  result.stats = integrate_adaptive(stepper, state, o.duration, o.control, [&](const State& s) {
-    sampler(s);
-    ++steps;
-    if (steps >= work.step_cap && s.t < o.duration) stop_at_step_cap(o, work, s.t);
-    if (progress && steps % kProgressSteps == 0) progress(s.t, steps);
-  });
+  result.stats = integrate_run(stepper, state, o, work, std::ref(sampler), progress);
   result.wall_seconds = seconds_since(integration_start);
 
   result.final_mode = shape_mode(model, state.q);

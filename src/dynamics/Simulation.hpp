@@ -123,10 +123,31 @@ std::size_t thinned_count(std::size_t count, std::size_t stride);
 // eigen-solver or time integration fail or the run reaches the step cap.
 ChainSimulation simulate_chain(const ChainSimulationOptions& options, const ProgressCallback& progress = {});
 
-// Form `mode` of the configuration equation (shooting) at the model's alpha, on the model's nodes.
-Vector shooting_shape(const SimulatedModel& model, int mode, const shooting::ShootingOptions& options = {});
+// Form `mode` of the configuration equation (shooting) at the model's alpha, on the model's nodes (in space:
+// in the plane z = 0).
+template <ancf::DiscreteChainModel Model>
+Vector shooting_shape(const Model& model, int mode, const shooting::ShootingOptions& options = {});
 // The discrete relative equilibrium of form `mode`: the shooting shape refined by the static Newton solve.
-Vector discrete_equilibrium(const SimulatedModel& model, int mode, const shooting::ShootingOptions& options = {});
+template <ancf::DiscreteChainModel Model>
+Vector discrete_equilibrium(const Model& model, int mode, const shooting::ShootingOptions& options = {});
+
+// What a run starts from: the shooting shape of options.mode, its discrete equilibrium (the static Newton
+// solve from it) and the free-end radii of that and of the discrete first form.
+struct StartForms {
+  Vector shooting;
+  Vector equilibrium;
+  double y_free_equilibrium = 0.0;
+  double y_free_mode1 = 0.0;  // |free-end radius|
+};
+template <ancf::DiscreteChainModel Model>
+StartForms start_forms(const Model& model, const ChainSimulationOptions& options);
+
+// The integration of a run up to options.duration, shared by the planar and the spatial runs: adaptive
+// (options.control), or `fixed_steps` equal steps when that is positive; `sample` sees every accepted state;
+// ConvergenceError at the work estimate's step cap; `progress` every kProgressSteps steps.
+IntegrationStats integrate_run(GeneralizedAlpha& stepper, State& state, const ChainSimulationOptions& options,
+                               const WorkEstimate& work, const Observer& sample, const ProgressCallback& progress,
+                               long fixed_steps = 0);
 
 // Fit window of the measured growth rate, as fractions of l: from max(kGrowthFitLower, 5 |a(0)|) to
 // kGrowthFitUpper, where the motion is still linear.

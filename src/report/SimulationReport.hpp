@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "dynamics/Simulation.hpp"
+#include "dynamics/SpatialSimulation.hpp"
 #include "chain/PaperCases.hpp"
 
 namespace helicoseir::report {
@@ -24,6 +25,16 @@ dynamics::ChainSimulationOptions paper_simulation(const chain::PaperCase& c, dou
 nlohmann::ordered_json simulation_summary(const dynamics::ChainSimulationOptions& run,
                                           const dynamics::ChainSimulation& result);
 
+// The timings of a run, kept apart from its results (timing.json): they differ between identical runs.
+nlohmann::ordered_json timing_summary(double duration, double wall_seconds, double setup_seconds);
+
+// The results of a run in space (summary.json): the planar keys that apply, the linear prediction of the
+// gyroscopic spectrum, the measured growth with its fit window, the energy drift; no timings.
+nlohmann::ordered_json spatial_summary(const dynamics::SpatialSimulationOptions& options,
+                                       const dynamics::SpatialSimulation& result);
+// t_s,x_free_m,y_free_m,z_free_m,radius_free_m,energy_J,distance (from the start form's orbit, / l).
+std::string spatial_history_csv(const dynamics::SpatialSimulation& result);
+
 // t_s,x_free_m,y_free_m,energy_J,unstable_amplitude: one row per sample.
 std::string history_csv(const dynamics::ChainSimulation& result);
 
@@ -36,8 +47,10 @@ struct Thinned {
   double interval = 0.0;
   std::string note;  // empty when the file shows what was asked for
 };
-Thinned thin(const dynamics::ChainSimulation& result, double sample_interval, const std::string& file,
-             double wanted_interval, std::size_t limit);
+// Result: dynamics::ChainSimulation or dynamics::SpatialSimulation.
+template <class Result>
+Thinned thin(const Result& result, double sample_interval, const std::string& file, double wanted_interval,
+             std::size_t limit);
 
 struct SimulationFiles {
   nlohmann::ordered_json summary;  // as written to summary.json
@@ -47,5 +60,10 @@ struct SimulationFiles {
 SimulationFiles write_simulation_outputs(const std::filesystem::path& dir, const dynamics::ChainSimulationOptions& run,
                                          const dynamics::ChainSimulation& result,
                                          const SimulationReportSettings& settings);
+
+// Writes summary.json, timing.json, trajectory.csv (t_s,p_m,x_m,y_m,z_m), frames.* (side views over the
+// transient), top_view.*, history.* and (with settings.gif) animation.gif into `dir`.
+SimulationFiles write_spatial_outputs(const std::filesystem::path& dir, const dynamics::SpatialSimulationOptions& options,
+                                      const dynamics::SpatialSimulation& result, const SimulationReportSettings& settings);
 
 }  // namespace helicoseir::report

@@ -76,5 +76,15 @@ expect "100 s: history every 0.01 s" test "$(wc -l <"$work/long/history.csv")" -
 # cap with exit 3 and says why, instead of running for hours.
 check "step cap" 3 "hard cap of 12000 steps.*time unit sqrt\(l/g\) = 3.19e-05" -- simulate --alpha 14.7 --mode 2 --no-gif --no-figures --quiet --out "$work/cap" --time 0.1 --length 1e-8 --ea 1e-3 --elements 8
 
+# In space (issue 13): the direction options mean one thing, the timings stay out of summary.json.
+check "out-of-plane without 3d" 2 "--out-of-plane is a direction in space: add --3d" -- "${sim[@]}" --time 1 --out-of-plane --perturb 1e-4
+check "3d perturb without direction" 2 "--3d --perturb 0.0001 needs a direction: add --out-of-plane" -- "${sim[@]}" --time 1 --3d --perturb 1e-4
+check "out-of-plane without perturb" 2 "--out-of-plane needs --perturb EPS with EPS != 0" -- "${sim[@]}" --time 1 --3d --out-of-plane
+check "3d undamped run" 0 '"scheme": "midpoint"' -- simulate --omega 12 --mode 2 --no-gif --no-figures --quiet --out "$work/space" --time 1 --elements 8 --3d --damping 0 --perturb 1e-4 --out-of-plane
+expect "3d: timing.json apart" grep -q '"real_time_factor"' "$work/space/timing.json"
+expect "3d: no timing in summary.json" test "$(grep -c seconds "$work/space/summary.json")" -eq 0
+expect "3d: history has z" grep -q '^t_s,x_free_m,y_free_m,z_free_m,radius_free_m,energy_J,distance$' "$work/space/history.csv"
+expect "3d: trajectory has z" grep -q '^t_s,p_m,x_m,y_m,z_m$' "$work/space/trajectory.csv"
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]
