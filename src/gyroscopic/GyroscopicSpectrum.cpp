@@ -8,6 +8,7 @@
 #include "common/Errors.hpp"
 #include "gyroscopic/QuadraticEigen.hpp"
 #include "gyroscopic/ReducedSystem.hpp"
+#include "lumped/LumpedChainModel.hpp"
 
 namespace helicoseir::gyroscopic {
 
@@ -56,24 +57,48 @@ void take_stability(const Eigenpairs& e, GyroscopicSpectrum& out) {
   out.frequency = std::abs(most->imag());
 }
 
+// The reduced eigenvector (y; a) as x = W y + a g_hat, scaled to x^H M x = 1 with its largest component
+// real positive: a normalization that does not depend on the eigen-solver's arbitrary phase.
+Eigen::VectorXcd full_vector(const ReducedSystem& r, const Eigen::SparseMatrix<double>& mass,
+                             const Eigen::VectorXcd& reduced) {
+  Eigen::VectorXcd x = r.basis * reduced.head(r.size());
+  if (r.symmetry_removed) x += reduced[r.size()] * r.symmetry_direction;
+  Eigen::Index largest = 0;
+  x.cwiseAbs().maxCoeff(&largest);
+  const Complex phase = std::abs(x[largest]) > 0.0 ? std::conj(x[largest]) / std::abs(x[largest]) : Complex(1.0);
+  const double norm = std::sqrt(x.dot(mass * x).real());
+  x *= phase / norm;
+  x[largest] = std::abs(x[largest]);  // real to the last bit, not to the round-off of the product
+  return x;
+}
+
 // One of each conjugate pair, by modulus; the first `count`, and further ones while any unstable is left.
-void take_listing(const Eigenpairs& e, int count, GyroscopicSpectrum& out) {
-  std::vector<std::size_t> upper;
-  for (std::size_t j = 0; j < e.values.size(); ++j) {
-    if (e.values[j].imag() >= 0.0) upper.push_back(j);
+std::vector<std::complex<double>> listed_values(const Eigenpairs& e, int count) {
+  std::vector<Complex> upper;
+  for (Complex l : e.values) {
+    if (l.imag() >= 0.0) upper.push_back(l);
   }
-  std::sort(upper.begin(), upper.end(), [&](std::size_t a, std::size_t b) {
-    const Complex x = e.values[a], y = e.values[b];
+  std::sort(upper.begin(), upper.end(), [](Complex x, Complex y) {
     if (std::abs(x) != std::abs(y)) return std::abs(x) < std::abs(y);
     return x.real() != y.real() ? x.real() < y.real() : x.imag() < y.imag();
   });
   std::size_t listed = std::min(upper.size(), static_cast<std::size_t>(count));
   for (std::size_t k = listed; k < upper.size(); ++k) {
-    if (e.values[upper[k]].real() > 0.0) listed = k + 1;
+    if (upper[k].real() > 0.0) listed = k + 1;
   }
-  for (std::size_t k = 0; k < listed; ++k) {
-    out.eigenvalues.push_back(e.values[upper[k]]);
-    out.krein.push_back(e.krein[upper[k]]);
+  upper.resize(listed);
+  return upper;
+}
+
+// The listed eigenvalues with their Krein signs and, when asked, their eigenvectors in full coordinates.
+void take_listing(const ReducedSystem& r, const Linearization& linearization, const Eigenpairs& e,
+                  const GyroscopicOptions& options, GyroscopicSpectrum& out) {
+  out.eigenvalues = listed_values(e, options.eigenvalues);
+  if (options.eigenvectors) out.eigenvectors.resize(linearization.mass.rows(), static_cast<Eigen::Index>(out.eigenvalues.size()));
+  for (std::size_t k = 0; k < out.eigenvalues.size(); ++k) {
+    const Eigen::VectorXcd reduced = reduced_eigenvector(r, options.damping, out.eigenvalues[k]);
+    out.krein.push_back(krein_signature(r, options.damping, out.eigenvalues[k], reduced));
+    if (options.eigenvectors) out.eigenvectors.col(static_cast<Eigen::Index>(k)) = full_vector(r, linearization.mass, reduced);
   }
 }
 
@@ -90,7 +115,7 @@ GyroscopicSpectrum spectrum_of(const Linearization& linearization, const Gyrosco
   out.status = Status::Converged;
   take_stiffness(reduced, out);
   take_stability(pairs, out);
-  take_listing(pairs, options.eigenvalues, out);
+  take_listing(reduced, linearization, pairs, options, out);
   return out;
 }
 
@@ -125,6 +150,8 @@ GyroscopicSpectrum gyroscopic_spectrum(const Model& model, const Eigen::VectorXd
 }
 
 template GyroscopicSpectrum gyroscopic_spectrum(const ancf::CableModel<3>&, const Eigen::VectorXd&,
+                                                const GyroscopicOptions&);
+template GyroscopicSpectrum gyroscopic_spectrum(const lumped::LumpedChainModel<3>&, const Eigen::VectorXd&,
                                                 const GyroscopicOptions&);
 
 }  // namespace helicoseir::gyroscopic
