@@ -32,6 +32,7 @@ struct SimulateOptions {
   bool gif = true;              // animation.gif
   bool space = false;           // --3d: CableModel<3> with the Coriolis forces
   bool out_of_plane = false;    // --out-of-plane: displace along the lowest out-of-plane stiffness mode
+  int eigenvector = 0;          // --eigenvector K (0: not given; the default start in space is K = 1)
   std::string out = "simulation";
   bool quiet = false;
 };
@@ -84,21 +85,28 @@ dynamics::ChainSimulationOptions run_options(const SimulateOptions& o) {
 }
 
 dynamics::SpatialSimulationOptions space_options(const SimulateOptions& o) {
-  if (o.out_of_plane && o.perturb == 0.0) {
-    throw InputError("--out-of-plane needs --perturb EPS with EPS != 0; valid: -0.5 to 0.5 (a fraction of l)");
+  const std::string direction = o.out_of_plane ? "--out-of-plane" : "--eigenvector";
+  if ((o.out_of_plane || o.eigenvector > 0) && o.perturb == 0.0) {
+    throw InputError(direction + " needs --perturb EPS with EPS != 0; valid: -0.5 to 0.5 (a fraction of l)");
   }
-  if (o.perturb != 0.0 && !o.out_of_plane) {
-    throw InputError("--3d --perturb " + format_number(o.perturb) + " needs a direction: add --out-of-plane");
+  if (o.out_of_plane && o.eigenvector > 0) {
+    throw InputError("--out-of-plane and --eigenvector " + std::to_string(o.eigenvector) + " are two directions: give one");
   }
   dynamics::SpatialSimulationOptions r;
   r.run = run_options(o);
-  r.start = o.out_of_plane ? dynamics::SpatialStart::OutOfPlane : dynamics::SpatialStart::Rest;
+  r.start = o.perturb == 0.0 ? dynamics::SpatialStart::Rest
+            : o.out_of_plane ? dynamics::SpatialStart::OutOfPlane
+                             : dynamics::SpatialStart::Eigenvector;
+  r.eigenvector = std::max(1, o.eigenvector);
   r.scheme = dynamics::default_scheme(r.run);
   return r;
 }
 
 int run_simulate(const SimulateOptions& o) {
-  if (o.out_of_plane && !o.space) throw InputError("--out-of-plane is a direction in space: add --3d");
+  if ((o.out_of_plane || o.eigenvector > 0) && !o.space) {
+    throw InputError(std::string(o.out_of_plane ? "--out-of-plane" : "--eigenvector") +
+                     " is a direction in space: add --3d");
+  }
   const dynamics::ChainSimulationOptions run = run_options(o);
   const dynamics::SpatialSimulationOptions space = o.space ? space_options(o) : dynamics::SpatialSimulationOptions{};
   const fs::path dir(o.out);
@@ -170,8 +178,13 @@ void register_simulate(CLI::App& app, Action& action) {
                 "spectrum's prediction; below a damping of sqrt(g/l) (3.1 1/s for l = 1 m) with the midpoint rule at a "
                 "fixed step (no numerical dissipation), above with generalized-alpha; adds top_view.png and timing.json");
   cmd->add_flag("--out-of-plane", o->out_of_plane,
-                "with --3d and --perturb EPS: start at the discrete equilibrium displaced by EPS * l (mass-weighted "
-                "RMS) along its lowest out-of-plane stiffness mode");
+                "with --3d and --perturb EPS: displace along the lowest out-of-plane stiffness mode instead of an "
+                "eigenvector");
+  cmd->add_option("--eigenvector", o->eigenvector,
+                  "with --3d and --perturb EPS: start at the discrete equilibrium displaced by EPS * l (mass-weighted "
+                  "RMS) along the real part of the K-th eigenvector of the gyroscopic spectrum (smallest |lambda| "
+                  "first), 1 to " + std::to_string(dynamics::kListedEigenvalues) + " (default 1)")
+      ->transform(integer_in(1, dynamics::kListedEigenvalues));
   cmd->add_flag("!--no-gif", o->gif, "skip animation.gif");
   cmd->add_option("--out", o->out, "output folder (created if needed; default ./simulation)");
   cmd->add_flag("--quiet", o->quiet, "no progress on stderr");

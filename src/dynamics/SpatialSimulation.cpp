@@ -43,8 +43,19 @@ SparseMatrix out_of_plane_selection(const SpatialModel& model) {
   return s;
 }
 
-// The lowest mode of the out-of-plane stiffness block that is not the rotation symmetry g = J q_eq,
-// M-orthogonalized against g and scaled so that its mass-weighted RMS is 1 (x^T M x = mass).
+// x M-orthogonalized against the rotation symmetry g = J q_eq and scaled to a mass-weighted RMS of 1
+// (x^T M x = mass), with a non-negative free-end z so that the sign means the same on every mesh.
+Vector normalized_direction(const SpatialModel& model, const Vector& q_eq, Vector x) {
+  const SparseMatrix& m = model.mass();
+  const Vector g = model.rotation_generator(q_eq);
+  const double gg = g.dot(m * g);
+  if (gg > 0.0) x -= (x.dot(m * g) / gg) * g;
+  x *= std::sqrt(total_mass(model) / x.dot(m * x));
+  if (model.free_end_position(x)[2] < 0.0) x = -x;
+  return x;
+}
+
+// The lowest mode of the out-of-plane stiffness block that is not the rotation symmetry g = J q_eq.
 Vector out_of_plane_direction(const SpatialModel& model, const Vector& q_eq) {
   const SparseMatrix s = out_of_plane_selection(model);
   const SparseMatrix& m = model.mass();
@@ -60,21 +71,41 @@ Vector out_of_plane_direction(const SpatialModel& model, const Vector& q_eq) {
     Vector x = s * modal.eigenvectors.col(c);  // M-normalized
     // The symmetry itself (mode 1's lowest out-of-plane mode) is no perturbation.
     if (g_norm > 0.0 && std::abs(x.dot(mg)) > 0.9 * g_norm) continue;
-    if (g_norm > 0.0) x -= (x.dot(mg) / (g_norm * g_norm)) * g;
-    x *= std::sqrt(total_mass(model) / x.dot(m * x));
-    if (model.free_end_position(x)[2] < 0.0) x = -x;  // one sign on every mesh
-    return x;
+    return normalized_direction(model, q_eq, std::move(x));
   }
   throw ConvergenceError("the out-of-plane stiffness modes of the start form are all along its rotation");
 }
 
-SpatialPrediction predict(const SpatialModel& model, const Vector& q_eq, double damping) {
+struct Linearization {
+  SpatialPrediction prediction;
+  Eigen::MatrixXcd eigenvectors;  // of the listed eigenvalues, with the run's damping
+};
+
+SpatialPrediction summarize(const gyroscopic::GyroscopicSpectrum& damped, const gyroscopic::GyroscopicSpectrum& undamped);
+
+Linearization linearize(const SpatialModel& model, const Vector& q_eq, double damping, bool eigenvectors) {
   gyroscopic::GyroscopicOptions options;
   options.damping = damping;
-  const gyroscopic::GyroscopicSpectrum damped = gyroscopic::gyroscopic_spectrum(model, q_eq, options);
+  options.eigenvalues = kListedEigenvalues;
+  options.eigenvectors = eigenvectors;
+  gyroscopic::GyroscopicSpectrum damped = gyroscopic::gyroscopic_spectrum(model, q_eq, options);
   options.damping = 0.0;
+  options.eigenvectors = false;
   const gyroscopic::GyroscopicSpectrum undamped =
       damping == 0.0 ? damped : gyroscopic::gyroscopic_spectrum(model, q_eq, options);
+  return {summarize(damped, undamped), std::move(damped.eigenvectors)};
+}
+
+// The real part of the k-th (1-based) listed eigenvector.
+Vector eigenvector_direction(const SpatialModel& model, const Vector& q_eq, const Eigen::MatrixXcd& vectors, int k) {
+  if (k < 1 || k > vectors.cols()) {
+    throw InputError("eigenvector = " + std::to_string(k) + " is out of range: 1 to " + std::to_string(vectors.cols()) +
+                     " (the listed eigenvalues of the gyroscopic spectrum)");
+  }
+  return normalized_direction(model, q_eq, vectors.col(k - 1).real());
+}
+
+SpatialPrediction summarize(const gyroscopic::GyroscopicSpectrum& damped, const gyroscopic::GyroscopicSpectrum& undamped) {
   SpatialPrediction p;
   p.converged = damped.converged() && undamped.converged();
   if (!p.converged) throw ConvergenceError("the gyroscopic spectrum of the start form failed: " + damped.detail + undamped.detail);
@@ -98,6 +129,10 @@ long midpoint_steps(const SpatialSimulationOptions& o) {
 
 void validate_space(const SpatialSimulationOptions& o) {
   validate(o.run);
+  if (o.start == SpatialStart::Eigenvector && (o.eigenvector < 1 || o.eigenvector > kListedEigenvalues)) {
+    throw InputError("eigenvector = " + std::to_string(o.eigenvector) + " is out of range: 1 to " +
+                     std::to_string(kListedEigenvalues));
+  }
   if (o.midpoint_steps_per_sample < 1 || o.midpoint_steps_per_sample > 1000) {
     throw InputError("midpoint steps per sample = " + std::to_string(o.midpoint_steps_per_sample) +
                      " is out of range: 1 to 1000");
@@ -158,13 +193,17 @@ SpatialSimulation simulate_in_space(const SpatialSimulationOptions& options, con
   const Vector& q_eq = result.start_equilibrium = std::move(forms.equilibrium);
   result.y_free_start_equilibrium = forms.y_free_equilibrium;
   result.y_free_mode1 = forms.y_free_mode1;
-  result.prediction = predict(model, q_eq, o.damping);
+  const Linearization linear = linearize(model, q_eq, o.damping, options.start == SpatialStart::Eigenvector);
+  result.prediction = linear.prediction;
   result.growth_rate_predicted = result.prediction.growth_rate > 0.0 ? result.prediction.growth_rate
                                                                      : std::numeric_limits<double>::quiet_NaN();
 
-  const Vector q0 = options.start == SpatialStart::Rest
-                        ? plain_start
-                        : Vector(q_eq + (o.perturbation * l) * out_of_plane_direction(model, q_eq));
+  const auto direction = [&] {
+    return options.start == SpatialStart::OutOfPlane
+               ? out_of_plane_direction(model, q_eq)
+               : eigenvector_direction(model, q_eq, linear.eigenvectors, options.eigenvector);
+  };
+  const Vector q0 = options.start == SpatialStart::Rest ? plain_start : Vector(q_eq + (o.perturbation * l) * direction());
   const bool midpoint = options.scheme == Scheme::Midpoint;
   result.scheme = options.scheme;
   GeneralizedAlpha stepper(system, midpoint ? options.midpoint : o.stepper);

@@ -23,9 +23,13 @@ namespace helicoseir::dynamics {
 
 using SpatialModel = ancf::CableModel<3>;
 
+// Eigenvalues of the gyroscopic spectrum listed (and offered as starts).
+inline constexpr int kListedEigenvalues = 12;
+
 enum class SpatialStart {
   Rest,        // the paper's start: the form's shooting shape at rest (in the plane z = 0)
   OutOfPlane,  // the discrete equilibrium displaced along its lowest out-of-plane stiffness mode
+  Eigenvector, // ... along the real part of an eigenvector of the gyroscopic problem (with the run's damping)
 };
 
 enum class Scheme {
@@ -38,6 +42,10 @@ struct SpatialSimulationOptions {
   // run.perturbation is EPS of the displaced starts (ignored by SpatialStart::Rest).
   ChainSimulationOptions run;
   SpatialStart start = SpatialStart::Rest;
+  // SpatialStart::Eigenvector: the K-th listed eigenvalue of the gyroscopic spectrum (one of each conjugate
+  // pair, smallest modulus first), 1 to kListedEigenvalues. Every displaced start is scaled to a
+  // mass-weighted RMS of run.perturbation * l (x^T M x = EPS^2 l^2 * mass).
+  int eigenvector = 1;
   Scheme scheme = Scheme::Midpoint;  // default_scheme(run) chooses by the damping
   // The midpoint rule's fixed step is run.sample_interval / midpoint_steps_per_sample, so that every sample
   // is a step's end and no interpolation enters the sampled energy (0.01 s for the CLI: 69 steps per period

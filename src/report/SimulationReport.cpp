@@ -122,10 +122,24 @@ std::string two_line_title(const std::string& first, const std::string& second) 
 
 std::string space_title(const dynamics::SpatialSimulationOptions& o) {
   std::ostringstream t;
-  t << title(o.run) << ", in space, "
-    << (o.start == dynamics::SpatialStart::Rest ? std::string("start at rest")
-                                                 : "start " + format_number(o.run.perturbation, 3) + " l out of plane");
+  t << title(o.run) << ", in space, ";
+  if (o.start == dynamics::SpatialStart::Rest) {
+    t << "start at rest";
+  } else {
+    t << "start " << format_number(o.run.perturbation, 3) << " l along "
+      << (o.start == dynamics::SpatialStart::OutOfPlane ? "the lowest out-of-plane mode"
+                                                         : "eigenvector " + std::to_string(o.eigenvector));
+  }
   return t.str();
+}
+
+std::string start_name(const dynamics::SpatialSimulationOptions& o) {
+  switch (o.start) {
+    case dynamics::SpatialStart::Rest: return "rest";
+    case dynamics::SpatialStart::OutOfPlane: return "out_of_plane";
+    case dynamics::SpatialStart::Eigenvector: return "eigenvector " + std::to_string(o.eigenvector);
+  }
+  return "";
 }
 
 // The stretch of the run the side views colour: from the first sample at which the chain has left its
@@ -212,6 +226,7 @@ output::Figure space_history_figure(const std::string& history, const std::strin
   std::ostringstream s;
   s << "set multiplot layout 3,1 title '" << caption << "' noenhanced\n"
     << "set lmargin 12\nset rmargin 36\nset xlabel 't (s)'\nset key outside right top noenhanced\n"
+    << "set xrange [" << format_number(r.samples.front().t) << ":" << format_number(r.samples.back().t) << "]\n"
     << "set ylabel 'free end (m)'\n"
     << "plot 'history.csv' using 1:5 with lines lw 2 lc rgb '#1f77b4' title 'distance from the axis', "
     << "'' using 1:4 with lines lw 1.5 lc rgb '#ff7f0e' title 'z, out of plane', "
@@ -382,7 +397,7 @@ nlohmann::ordered_json spatial_summary(const dynamics::SpatialSimulationOptions&
   const dynamics::ChainSimulationOptions& run = options.run;
   nlohmann::ordered_json j = run_keys(run);
   j["dimension"] = 3;
-  j["start"] = options.start == dynamics::SpatialStart::Rest ? "rest" : "out_of_plane";
+  j["start"] = start_name(options);
   j["scheme"] = r.scheme == dynamics::Scheme::Midpoint ? "midpoint" : "generalized_alpha";
   j["final_mode"] = r.final_mode;
   j["y_free_final"] = round_significant(r.y_free_final);

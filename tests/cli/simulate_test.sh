@@ -78,12 +78,15 @@ check "step cap" 3 "hard cap of 12000 steps.*time unit sqrt\(l/g\) = 3.19e-05" -
 
 # In space (issue 13): the direction options mean one thing, the timings stay out of summary.json.
 check "out-of-plane without 3d" 2 "--out-of-plane is a direction in space: add --3d" -- "${sim[@]}" --time 1 --out-of-plane --perturb 1e-4
-check "3d perturb without direction" 2 "--3d --perturb 0.0001 needs a direction: add --out-of-plane" -- "${sim[@]}" --time 1 --3d --perturb 1e-4
+check "eigenvector without 3d" 2 "--eigenvector is a direction in space: add --3d" -- "${sim[@]}" --time 1 --eigenvector 2 --perturb 1e-4
+check "two directions" 2 "--out-of-plane and --eigenvector 2 are two directions" -- "${sim[@]}" --time 1 --3d --eigenvector 2 --out-of-plane --perturb 1e-4
+check "eigenvector 13" 2 "--eigenvector: 13 is out of range" -- "${sim[@]}" --time 1 --3d --eigenvector 13 --perturb 1e-4
 check "out-of-plane without perturb" 2 "--out-of-plane needs --perturb EPS with EPS != 0" -- "${sim[@]}" --time 1 --3d --out-of-plane
 check "3d undamped run" 0 '"scheme": "midpoint"' -- simulate --omega 12 --mode 2 --no-gif --no-figures --quiet --out "$work/space" --time 1 --elements 8 --3d --damping 0 --perturb 1e-4 --out-of-plane
 expect "3d: timing.json apart" grep -q '"real_time_factor"' "$work/space/timing.json"
 expect "3d: no timing in summary.json" test "$(grep -c seconds "$work/space/summary.json")" -eq 0
 expect "3d: history has z" grep -q '^t_s,x_free_m,y_free_m,z_free_m,radius_free_m,energy_J,distance$' "$work/space/history.csv"
+check "3d eigenvector start" 0 '"start": "eigenvector 1"' -- simulate --omega 12 --mode 2 --no-gif --no-figures --quiet --out "$work/space1" --time 0.5 --elements 8 --3d --damping 0 --perturb 1e-4
 expect "3d: trajectory has z" grep -q '^t_s,p_m,x_m,y_m,z_m$' "$work/space/trajectory.csv"
 
 echo "$passed passed, $failed failed"

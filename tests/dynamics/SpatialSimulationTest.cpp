@@ -62,11 +62,11 @@ TEST(SpatialSimulation, EnvelopeFitRecoversTheGrowthOfAnOscillation) {
 }
 
 // Issue 13: form 2 at omega = 12 rad/s (alpha = 14.68) has two negative stiffness directions (one in, one out
-// of its plane) but the gyroscopic spectrum is stable. Undamped and displaced by 1e-4 l out of its plane it
-// stays within a few eps of its equilibrium for 100 of its slowest periods, and the energy is conserved;
-// the same form in the plane runs away.
+// of its plane) but the gyroscopic spectrum is stable. Undamped and displaced by 1e-4 l along the real part of
+// its first gyroscopic eigenvector it stays within a few eps of its equilibrium for 100 of its slowest
+// periods, and the energy is conserved; the same form in the plane runs away.
 TEST(SpatialSimulation, GyroscopicallyStableFormStaysAndConservesEnergy) {
-  SpatialSimulationOptions o = spatial(12.0, 2, 0.0, 0.01, kEps);
+  SpatialSimulationOptions o = spatial(12.0, 2, 0.0, 0.01, kEps, SpatialStart::Eigenvector);
   const SpatialSimulation probe = simulate_in_space(o);
   ASSERT_EQ(probe.prediction.unstable_count, 0);
   EXPECT_EQ(probe.prediction.negative_stiffness, 2);
@@ -74,7 +74,7 @@ TEST(SpatialSimulation, GyroscopicallyStableFormStaysAndConservesEnergy) {
   o.run.duration = std::ceil(100.0 * 2.0 * M_PI / probe.prediction.slowest_frequency / 0.01) * 0.01;
   const SpatialSimulation r = simulate_in_space(o);
   EXPECT_NEAR(r.initial_distance, kEps, 1e-3 * kEps);
-  // Measured 3.14 eps: the start is no eigenvector, its modes beat.
+  // The real part of a complex mode at rest is two modes (lambda and its conjugate partner) that beat.
   EXPECT_LT(r.max_distance, 5.0 * kEps);
   EXPECT_EQ(r.final_mode, 2);
   EXPECT_LT(r.energy_drift, 1e-6);
