@@ -12,6 +12,10 @@ alpha = omega^2 l / g, lengths per l, tensions per mu g l, or SI keywords omega,
 Bad input raises InputError (a ValueError) with the command line's message; a numerical failure raises
 ConvergenceError (a RuntimeError) with its diagnosis.)";
   m.attr("__version__") = HELICOSEIR_VERSION;
+  // Each docstring opens with its signature as a user calls it (None for the optional keywords, not
+  // pybind11's C++ types); pybind11's own would print it a second time.
+  py::options options;
+  options.disable_function_signatures();
   py::register_exception<helicoseir::InputError>(m, "InputError", PyExc_ValueError);
   py::register_exception<helicoseir::ConvergenceError>(m, "ConvergenceError", PyExc_RuntimeError);
   helicoseir::python::bind_equilibria(m);

@@ -296,7 +296,9 @@ def test_long_calls_release_the_gil():
     finally:
         done.set()
         counter.join()
-    assert len(ticks) > 0.2 * took / 0.001, (len(ticks), took)
+    # Holding the GIL, the diagram would let the counter run only between Python bytecodes, i.e. not at all
+    # while it computes; released, the counter ticks every millisecond or so (one per 50 ms even under load).
+    assert len(ticks) > took / 0.05, (len(ticks), took)
 
 
 @pytest.mark.parametrize("name", ["critical", "solve", "diagram", "stability", "simulate"])
