@@ -1,5 +1,6 @@
 #include "report/Reproduction.hpp"
 
+#include <algorithm>
 #include <sstream>
 
 #include "common/AtomicFile.hpp"
@@ -12,6 +13,7 @@
 #include "report/ComparisonReport.hpp"
 #include "report/DiagramReport.hpp"
 #include "report/GyroscopicReport.hpp"
+#include "report/GyroscopicSweepReport.hpp"
 #include "report/Json.hpp"
 #include "chain/PaperCases.hpp"
 #include "report/SimulationReport.hpp"
@@ -124,22 +126,38 @@ std::string stability_section(const fs::path& out, const shooting::ShootingOptio
          "![unstable eigenvectors](stability/unstable_modes.png)\n\n";
 }
 
+// The paper's cases in space, and the window map of the vertical state and modes 1-5 to alpha = 60.
 std::string spatial_section(const fs::path& out, const shooting::ShootingOptions& seed) {
-  ancf::AnalysisOptions analysis;
-  analysis.elements = default_elements(kDiagramAlphaMax);
-  analysis.shooting = seed;
-  analysis.validate();
-  const std::vector<GyroscopicCase> cases = analyze_paper_cases_in_space(analysis);
-  write_file_atomically(stage_folder(out, "stability3d") / "paper_cases.csv", gyroscopic_cases_csv(cases));
+  gyroscopic::GyroscopicSweepOptions sweep;
+  for (int m = 0; m <= kLastMode; ++m) sweep.modes.push_back(m);
+  sweep.alpha_max = kDiagramAlphaMax;
+  sweep.analysis.elements = default_elements(kDiagramAlphaMax);
+  sweep.analysis.shooting = seed;
+  sweep.validate();
+  const fs::path dir = stage_folder(out, "stability3d");
+  const std::vector<GyroscopicCase> cases = analyze_paper_cases_in_space(sweep.analysis);
+  write_file_atomically(dir / "paper_cases.csv", gyroscopic_cases_csv(cases));
+  const gyroscopic::GyroscopicSweep map = gyroscopic::gyroscopic_sweep(sweep);
+  const std::vector<std::string> written = write_spatial_outputs(dir, map, sweep);
+  const std::string failed = spatial_failure_summary(map, dir.string());
+  if (!failed.empty()) throw ConvergenceError(failed);
+  std::string figures;
+  if (std::find(written.begin(), written.end(), "diagram_3d.png") != written.end()) {
+    figures = "![diagram in space](stability3d/diagram_3d.png)\n\n![Krein diagram](stability3d/krein.png)\n\n"
+              "![growth rate](stability3d/growth_rate.png)\n\n";
+  }
   return "## Stability in space (the Coriolis force)\n\nThe paper's two cases on the ANCF cable in space (" +
-         std::to_string(analysis.elements) +
+         std::to_string(sweep.analysis.elements) +
          " elements), the spectrum of (lambda^2 M + lambda (G + gamma M) + K) x = 0 about the planar equilibrium, "
          "undamped and with the paper's damping relative to the rotating frame "
          "([paper_cases.csv](stability3d/paper_cases.csv)). In the plane only the in-plane negative stiffness "
          "counts (every such direction a divergence); in space the Coriolis force can hold an even number of them "
          "(gyroscopic stabilization, verdict `stable`) or turn them into flutter, and any damping undoes it "
          "(Kelvin-Tait-Chetaev: as many unstable eigenvalues as negative stiffness directions).\n\n" +
-         gyroscopic_cases_markdown(cases) + "\n";
+         gyroscopic_cases_markdown(cases) +
+         "\n### Flutter windows of modes 1-5 to alpha = 60 (undamped)\n\n([report](stability3d/report.md), "
+         "[stability3d.csv](stability3d/stability3d.csv), [flutter_windows.csv](stability3d/flutter_windows.csv))\n\n" +
+         flutter_windows_markdown(map) + "\n" + figures;
 }
 
 std::string simulation_section(const fs::path& out, const shooting::ShootingOptions& options) {
