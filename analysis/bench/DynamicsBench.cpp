@@ -33,6 +33,7 @@ void BM_PaperSimulationInSpace(benchmark::State& state) {
   dynamics::SpatialSimulationOptions options;
   options.run = dynamics::paper_case(mode);
   options.run.duration = 3.0;
+  options.scheme = dynamics::default_scheme(options.run, options.start);
   const dynamics::SpatialModel model(options.run.cable, options.run.elements);
   dynamics::IntegrationStats stats;
   const auto equilibrium = [&] { return dynamics::discrete_equilibrium(model, mode)(0); };

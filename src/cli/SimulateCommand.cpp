@@ -98,7 +98,7 @@ dynamics::SpatialSimulationOptions space_options(const SimulateOptions& o) {
             : o.out_of_plane ? dynamics::SpatialStart::OutOfPlane
                              : dynamics::SpatialStart::Eigenvector;
   r.eigenvector = std::max(1, o.eigenvector);
-  r.scheme = dynamics::default_scheme(r.run);
+  r.scheme = dynamics::default_scheme(r.run, r.start);
   return r;
 }
 
@@ -175,8 +175,9 @@ void register_simulate(CLI::App& app, Action& action) {
       ->transform(number_from_to(0.01, 1000.0, "0.01 to 1000 s"));
   cmd->add_flag("--3d", o->space,
                 "the chain in space: Coriolis forces, centrifugal load normal to the axis, the gyroscopic "
-                "spectrum's prediction; below a damping of sqrt(g/l) (3.1 1/s for l = 1 m) with the midpoint rule at a "
-                "fixed step (no numerical dissipation), above with generalized-alpha; adds top_view.png and timing.json");
+                "spectrum's prediction; a start displaced from the discrete equilibrium (--perturb) with a damping below "
+                "sqrt(g/l) (3.1 1/s for l = 1 m) by the midpoint rule at a fixed step (no numerical dissipation), "
+                "every other run by generalized-alpha; adds top_view.png and timing.json");
   cmd->add_flag("--out-of-plane", o->out_of_plane,
                 "with --3d and --perturb EPS: displace along the lowest out-of-plane stiffness mode instead of an "
                 "eigenvector");

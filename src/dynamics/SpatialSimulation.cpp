@@ -144,8 +144,9 @@ void validate_space(const SpatialSimulationOptions& o) {
 
 }  // namespace
 
-Scheme default_scheme(const ChainSimulationOptions& run) {
-  return run.damping < 1.0 / time_unit(run.cable) ? Scheme::Midpoint : Scheme::GeneralizedAlpha;
+Scheme default_scheme(const ChainSimulationOptions& run, SpatialStart start) {
+  const bool weak = run.damping < 1.0 / time_unit(run.cable);
+  return weak && start != SpatialStart::Rest ? Scheme::Midpoint : Scheme::GeneralizedAlpha;
 }
 
 double orbit_distance(const SpatialModel& model, const Vector& q, const Vector& q_eq) {

@@ -54,9 +54,12 @@ struct SpatialSimulationOptions {
   GeneralizedAlphaOptions midpoint{.rho_infinity = 1.0, .max_newton_iterations = 20, .newton_tolerance = 1e-10};
 };
 
-// Midpoint below a damping of sqrt(g/l) (the lateral motion's time scale, 3.1 1/s for the paper's chain),
-// where a numerical dissipation would be comparable with the physical one; generalized-alpha above it.
-Scheme default_scheme(const ChainSimulationOptions& run);
+// Midpoint for a start at the discrete equilibrium (displaced) below a damping of sqrt(g/l) (the lateral
+// motion's time scale, 3.1 1/s for the paper's chain), where a numerical dissipation would be comparable with
+// the physical one; generalized-alpha above it, and for the start at rest in the shooting shape, which is no
+// discrete equilibrium: its strain mismatch starts axial vibrations far beyond the step that only a
+// dissipative scheme removes (the midpoint rule's Newton diverges within 0.06 s from it, 32 elements).
+Scheme default_scheme(const ChainSimulationOptions& run, SpatialStart start);
 
 struct SpatialSample {
   double t = 0.0;

@@ -27,7 +27,7 @@ SpatialSimulationOptions spatial(double omega, int mode, double damping, double 
   o.run.duration = duration;
   o.run.perturbation = eps;
   o.start = start;
-  o.scheme = default_scheme(o.run);
+  o.scheme = default_scheme(o.run, start);
   return o;
 }
 
