@@ -16,6 +16,20 @@ GyroscopicState& failed(GyroscopicState& state, StateFailure why, std::string de
 
 }  // namespace
 
+int continuum_negative_count(int mode, double alpha) {
+  return mode > 0 ? mode - 1 : shooting::ContinuumReference().modes_at(alpha);
+}
+
+std::vector<StateWarning> mesh_warnings(int mode, double alpha, const GyroscopicSpectrum& spectrum,
+                                        const ancf::EquilibriumStability& planar) {
+  const int expected = continuum_negative_count(mode, alpha);
+  std::vector<StateWarning> out;
+  if (spectrum.negative_out_of_plane != expected) out.push_back(StateWarning::OutOfPlaneCountMismatch);
+  if (spectrum.negative_in_plane != expected) out.push_back(StateWarning::InPlaneCountMismatch);
+  if (planar.locking_suspected) out.push_back(StateWarning::PlanarLocking);
+  return out;
+}
+
 Eigen::VectorXd embedded_in_space(const Eigen::VectorXd& planar) {
   const Eigen::Index points = planar.size() / 2;
   Eigen::VectorXd q = Eigen::VectorXd::Zero(3 * points);
@@ -49,6 +63,7 @@ GyroscopicState analyze_state(const ancf::AnalysisOptions& analysis, double alph
   state.spectrum = gyroscopic_spectrum(model, state.q, options);
   if (!state.spectrum.converged()) return failed(state, StateFailure::Spectrum, state.spectrum.detail);
   state.status = Status::Converged;
+  state.warnings = mesh_warnings(mode, alpha, state.spectrum, state.planar);
   return state;
 }
 

@@ -6,6 +6,7 @@
 // start near the branch point and its continuation along the branch where a direct start fails); the
 // planar equilibrium is then embedded at z = 0 in CableModel<3>, whose K, M and G give the spectrum.
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -21,6 +22,17 @@ enum class StateFailure {
   Spectrum,    // the gyroscopic spectrum failed (spectrum.failure says where)
 };
 
+// What a state's counts say about its mesh. Too coarse a mesh shows spurious compression: in curved
+// elements the interpolated tension dips below zero, which enters the out-of-plane stiffness directly
+// (z has no axial stiffness to hide it) and shows as extra negative out-of-plane directions, a false
+// divergence. The continuum has exactly n - 1 in each block for mode n (Sturm-Liouville), and for the
+// vertical state as many as there are branches below alpha.
+enum class StateWarning {
+  OutOfPlaneCountMismatch,  // negative_out_of_plane differs from the continuum's count
+  InPlaneCountMismatch,     // negative_in_plane differs from it
+  PlanarLocking,            // the planar statics flagged locking (ancf::EquilibriumStability)
+};
+
 struct GyroscopicState {
   Status status = Status::Failed;
   StateFailure failure = StateFailure::None;
@@ -31,9 +43,17 @@ struct GyroscopicState {
   ancf::EquilibriumStability planar;   // the planar statics and their spectrum (y_free, warnings, q in 2D)
   Eigen::VectorXd q;                   // the planar equilibrium in CableModel<3>'s coordinates (z = 0)
   GyroscopicSpectrum spectrum;
+  std::vector<StateWarning> warnings;  // of a converged state
 
   bool converged() const { return status == Status::Converged; }
 };
+
+// The continuum's negative stiffness count in each block: n - 1 for mode n, the number of branches born
+// below alpha for the vertical state (mode 0).
+int continuum_negative_count(int mode, double alpha);
+// The warnings of a converged state of `mode` at alpha.
+std::vector<StateWarning> mesh_warnings(int mode, double alpha, const GyroscopicSpectrum& spectrum,
+                                        const ancf::EquilibriumStability& planar);
 
 // The state of `mode` at alpha on the mesh of `analysis` (elements, stiffnesses, statics options) with the
 // spectrum of `options`. Failures are in the result; throws InputError for invalid options or alpha <= 0.

@@ -128,11 +128,12 @@ class BranchSweep {
   std::optional<double> add_planar(const ancf::EquilibriumStability& p) {
     GyroscopicOptions spectrum = options_.spectrum;
     spectrum.eigenvectors = false;
-    Entry entry{{p.alpha, p.y_free, gyroscopic_spectrum(spatial_at(p.alpha), embedded_in_space(p.q), spectrum)}, p.q};
+    Entry entry{{p.alpha, p.y_free, gyroscopic_spectrum(spatial_at(p.alpha), embedded_in_space(p.q), spectrum), {}}, p.q};
     if (!entry.sample.spectrum.converged()) {
       branch_.failures.push_back({p.alpha, StateFailure::Spectrum, entry.sample.spectrum.detail});
       return std::nullopt;
     }
+    entry.sample.warnings = mesh_warnings(mode_, p.alpha, entry.sample.spectrum, p);
     entries_.insert_or_assign(p.alpha, std::move(entry));
     return p.alpha;
   }

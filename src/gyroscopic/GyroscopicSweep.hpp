@@ -43,6 +43,7 @@ struct GyroscopicSample {
   double alpha = 0.0;
   double y_free = 0.0;                    // the planar equilibrium's free-end radius
   GyroscopicSpectrum spectrum;
+  std::vector<StateWarning> warnings;     // mesh_warnings (GyroscopicState.hpp)
 };
 
 struct FlutterWindow {

@@ -2,7 +2,9 @@
 // gyroscopic problem, checked on the full, unreduced matrices of the model.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <tuple>
 #include <complex>
 #include <cstdio>
 
@@ -152,6 +154,28 @@ TEST(GyroscopicState, ModeBelowItsBranchPointIsAbsent) {
   EXPECT_FALSE(s.converged());
   EXPECT_EQ(s.failure, StateFailure::ModeAbsent);
   EXPECT_FALSE(s.detail.empty());
+}
+
+bool has(const std::vector<StateWarning>& w, StateWarning x) { return std::find(w.begin(), w.end(), x) != w.end(); }
+
+// Too coarse a mesh: spurious compression gives an extra negative out-of-plane direction and a false
+// divergence (measured, negative in/out of plane: mode 3 at alpha 100 on 8 elements 3/4 where the
+// continuum has 2/2, growth 58; mode 5 at alpha 150
+// on 16 elements 4/5, growth 30), flagged; on 32 and 64 elements the counts are the continuum's, 2/2 and
+// 4/4, the verdict stable, and nothing is flagged (32 is flag-free for modes 1-5 to alpha 100, so the
+// planar default, 64 to alpha 100, has a factor 2 of margin in space too).
+TEST(GyroscopicState, CoarseMeshFalseDivergenceIsFlagged) {
+  for (auto [alpha, mode, coarse] : {std::tuple{100.0, 3, 8}, std::tuple{150.0, 5, 16}}) {
+    const GyroscopicState bad = state_of(alpha, mode, coarse, {});
+    EXPECT_GT(bad.spectrum.negative_out_of_plane, mode - 1) << alpha;
+    EXPECT_EQ(bad.spectrum.verdict, Verdict::Divergence) << alpha;
+    EXPECT_TRUE(has(bad.warnings, StateWarning::OutOfPlaneCountMismatch)) << alpha;
+    const GyroscopicState good = state_of(alpha, mode, 64, {});
+    EXPECT_EQ(good.spectrum.negative_out_of_plane, mode - 1) << alpha;
+    EXPECT_EQ(good.spectrum.verdict, Verdict::Stable) << alpha;
+    EXPECT_TRUE(good.warnings.empty()) << alpha;
+  }
+  EXPECT_EQ(continuum_negative_count(0, 10.0), 2);  // alpha_1 = 1.45, alpha_2 = 7.62 below 10
 }
 
 TEST(GyroscopicState, InvalidInputThrows) {
