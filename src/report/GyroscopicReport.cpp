@@ -171,8 +171,18 @@ std::string verdict_name(gyroscopic::Verdict verdict) {
 }
 
 std::vector<std::string> gyroscopic_warnings(const gyroscopic::GyroscopicState& p, const GyroscopicReportSettings& settings) {
-  std::vector<std::string> warnings = p.planar.warnings;
+  std::vector<std::string> warnings = p.planar.warnings;  // PlanarLocking's own message among them
   const gyroscopic::GyroscopicSpectrum& s = p.spectrum;
+  const int continuum = gyroscopic::continuum_negative_count(p.mode, p.alpha);
+  for (const gyroscopic::StateWarning w : p.warnings) {
+    if (w == gyroscopic::StateWarning::PlanarLocking) continue;
+    const bool out = w == gyroscopic::StateWarning::OutOfPlaneCountMismatch;
+    warnings.push_back(std::string(out ? "out-of-plane" : "in-plane") + " negative stiffness count " +
+                       std::to_string(out ? s.negative_out_of_plane : s.negative_in_plane) + " differs from the " +
+                       "continuum's " + std::to_string(continuum) + (out ? " (a false out-of-plane divergence from "
+                                                                           "spurious compression on a coarse mesh)" : "") +
+                       "; use more --elements");
+  }
   if (settings.gyroscopic.damping > 0.0 && s.unstable_count != s.negative_stiffness()) {
     warnings.push_back("with damping " + format_number(settings.gyroscopic.damping, 6) + ", " +
                        std::to_string(s.unstable_count) + " eigenvalues have a positive real part but the stiffness "

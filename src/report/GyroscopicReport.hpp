@@ -29,7 +29,8 @@ gyroscopic::GyroscopicState analyze_gyroscopic_point(double alpha, int mode, con
 // "stable", "flutter" or "divergence".
 std::string verdict_name(gyroscopic::Verdict verdict);
 
-// The statics' warnings, and with damping a count of unstable eigenvalues other than the negative stiffness
+// The statics' warnings, the mesh flags (a negative stiffness count other than the continuum's: a coarse mesh's
+// false divergence), and with damping a count of unstable eigenvalues other than the negative stiffness
 // count (Kelvin-Tait-Chetaev says they are equal: a mismatch means an eigenvalue was missed or misplaced).
 std::vector<std::string> gyroscopic_warnings(const gyroscopic::GyroscopicState& point, const GyroscopicReportSettings& settings);
 

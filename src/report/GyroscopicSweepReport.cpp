@@ -174,6 +174,18 @@ std::string branch_table(const gyroscopic::GyroscopicSweep& sweep) {
   return s.str();
 }
 
+// The mesh flags of a sample, ';'-separated (empty when none).
+std::string flags(const std::vector<gyroscopic::StateWarning>& warnings) {
+  std::string f;
+  for (const gyroscopic::StateWarning w : warnings) {
+    f += f.empty() ? "" : ";";
+    f += w == gyroscopic::StateWarning::OutOfPlaneCountMismatch ? "out_of_plane_count"
+         : w == gyroscopic::StateWarning::InPlaneCountMismatch  ? "in_plane_count"
+                                                                : "locking";
+  }
+  return f;
+}
+
 // One row of stability3d.csv.
 void sample_row(std::ostream& out, int mode, const gyroscopic::GyroscopicSample& p) {
   const gyroscopic::GyroscopicSpectrum& s = p.spectrum;
@@ -187,7 +199,7 @@ void sample_row(std::ostream& out, int mode, const gyroscopic::GyroscopicSample&
       out << ",,";
     }
   }
-  out << '\n';
+  out << ',' << flags(p.warnings) << '\n';
 }
 
 }  // namespace
@@ -197,7 +209,7 @@ std::string stability3d_csv(const gyroscopic::GyroscopicSweep& sweep) {
   out << "mode,alpha,y_free,verdict,max_real_part,flutter_frequency,negative_in_plane,negative_out_of_plane,"
          "unstable_count";
   for (int k = 1; k <= kSweepFrequencies; ++k) out << ",im_" << k << ",krein_" << k;
-  out << '\n';
+  out << ",flags\n";
   for (const auto& b : sweep.branches) {
     for (const auto& p : b.samples) sample_row(out, b.mode, p);
   }
@@ -219,11 +231,8 @@ std::string flutter_windows_csv(const gyroscopic::GyroscopicSweep& sweep) {
 
 output::Figure spatial_diagram_figure(const gyroscopic::GyroscopicSweep& sweep,
                                       const gyroscopic::GyroscopicSweepOptions& options) {
-  output::Figure f;
-  f.name = "diagram_3d";
-  f.width = 1200;
-  f.height = 700;
-  f.data = {{"diagram_3d_runs.csv", runs_csv(sweep)}, {"diagram_3d_edges.csv", edges_csv(sweep)}};
+  output::Figure f{"diagram_3d", "", {{"diagram_3d_runs.csv", runs_csv(sweep)}, {"diagram_3d_edges.csv", edges_csv(sweep)}},
+                   1200, 700};
   std::ostringstream s;
   s << "set title 'Relative equilibria and their stability in space (" << options.analysis.elements
     << " elements, damping " << format_number(options.spectrum.damping, 4) << " sqrt(g/l); mirror branches -y alike)'\n"
@@ -277,10 +286,7 @@ output::Figure krein_figure(const gyroscopic::GyroscopicSweep& sweep) {
 
 output::Figure growth_figure(const gyroscopic::GyroscopicSweep& sweep,
                              const gyroscopic::GyroscopicSweepOptions& options) {
-  output::Figure f;
-  f.name = "growth_rate";
-  f.width = 1100;
-  f.height = 600;
+  output::Figure f{"growth_rate", "", {}, 1100, 600};
   // Drawn from krein's stability3d.csv: the two render together (write_spatial_outputs).
   std::ostringstream s;
   s << "set title 'Largest real part of the spectrum in space (0: stable; damping " << format_number(options.spectrum.damping, 4)

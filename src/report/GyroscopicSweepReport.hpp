@@ -15,9 +15,10 @@ namespace helicoseir::report {
 inline constexpr int kSweepFrequencies = 8;
 
 // mode,alpha,y_free,verdict,max_real_part,flutter_frequency,negative_in_plane,negative_out_of_plane,
-// unstable_count,im_1,krein_1,...,im_8,krein_8: the imaginary parts of the 8 listed eigenvalues of smallest
+// unstable_count,im_1,krein_1,...,im_8,krein_8,flags: the imaginary parts of the 8 listed eigenvalues of smallest
 // modulus (sqrt(g/l)) with their Krein signs (0 off the axis); empty fields where fewer are listed, and an
-// empty flutter_frequency unless the verdict is flutter.
+// empty flutter_frequency unless the verdict is flutter; flags: out_of_plane_count, in_plane_count (a negative
+// count other than the continuum's: a coarse mesh) or locking, ';'-separated.
 std::string stability3d_csv(const gyroscopic::GyroscopicSweep& sweep);
 // mode,alpha_start,alpha_end,max_growth,alpha_at_max,frequency
 std::string flutter_windows_csv(const gyroscopic::GyroscopicSweep& sweep);

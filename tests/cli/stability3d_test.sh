@@ -4,13 +4,13 @@
 # zeros of J0 as tabulated (Abramowitz & Stegun, Table 9.5), SI only with SI input, the table against the JSON.
 # Prints one line per failed check and 'N passed, M failed'.
 set -u
-bin=$1
+bin=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")  # absolute: one check runs in another folder
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 source "$(dirname "$0")/checks.sh"
 
 # Bad input: exit 2, the option, the value and the valid range.
-range="0 to 1000 \(sqrt\(g/l\), or 1/s with --omega\)"
+range="0 to 1000 \(sqrt\(g/l\), or 1/s with --omega or --omega-max\)"
 check "damping empty" 2 "--damping: '' is not a number in decimal notation; valid: $range" -- stability --3d --mode 1 --alpha 5 --damping ''
 check "damping -1" 2 "--damping: -1 is out of range; valid: $range" -- stability --3d --mode 1 --alpha 5 --damping -1
 check "damping 1e309" 2 "--damping: 1e309 is out of range for a double .*; valid: $range" -- stability --3d --mode 1 --alpha 5 --damping 1e309
@@ -102,7 +102,8 @@ expect "sweep files for 1 and 2 threads identical" diff -r "$work/s1" "$work/s2"
 expect "windows header" test "$(head -1 "$work/s1/flutter_windows.csv")" = "mode,alpha_start,alpha_end,max_growth,alpha_at_max,frequency"
 expect "mode 2 window edges" awk -F, 'NR > 1 && $1 == 2 { n++; ok = $2 > 19.378 && $2 < 19.398 && $3 > 20.855 && $3 < 20.875 }
   END { exit !(n == 1 && ok) }' "$work/s1/flutter_windows.csv"
-expect "stability3d.csv fixed columns" awk -F, '{ c[NF]++ } END { n = 0; for (k in c) n++; exit !(n == 1 && NF == 25) }' "$work/s1/stability3d.csv"
+expect "stability3d.csv fixed columns" awk -F, '{ c[NF]++ } END { n = 0; for (k in c) n++; exit !(n == 1 && NF == 26) }' "$work/s1/stability3d.csv"
+expect "no mesh flags on 64 elements" awk -F, 'NR > 1 && $26 != "" { bad++ } END { exit bad > 0 }' "$work/s1/stability3d.csv"
 expect "stability3d.csv verdicts" awk -F, 'NR > 1 && $4 != "stable" && $4 != "flutter" && $4 != "divergence" { bad++ } END { exit bad > 0 }' "$work/s1/stability3d.csv"
 listed() { sed -n 's/.*wrote [^{]*{\(.*\)}$/\1/p' "$1" | tr ',' '\n' | LC_ALL=C sort; }
 expect "wrote lists every file" test "$(listed "$work/s1.out")" = "$(ls -A "$work/s1" | LC_ALL=C sort)"

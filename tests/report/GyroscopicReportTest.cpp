@@ -220,7 +220,7 @@ TEST(GyroscopicReport, EigenvectorCsvIsTheHangingChainMode) {
 // A hand-made sweep of mode 2 across one window [19.388, 20.865]: samples at 19, 19.5, 20, 21.
 gyroscopic::GyroscopicSweep window_sweep() {
   const auto sample = [](double alpha, gyroscopic::Verdict v) {
-    gyroscopic::GyroscopicSample p{alpha, 0.1 * alpha, {}};
+    gyroscopic::GyroscopicSample p{alpha, 0.1 * alpha, {}, {}};
     const bool flutter = v == gyroscopic::Verdict::Flutter;
     p.spectrum.verdict = v;
     p.spectrum.growth_rate = flutter ? 0.04 : 0.0;
@@ -271,7 +271,7 @@ TEST(GyroscopicSweepReport, TablesHaveFixedColumns) {
   EXPECT_EQ(windows[1][1], "19.388");
   const auto rows = text_rows(stability3d_csv(sweep));
   ASSERT_EQ(rows.size(), 5u);
-  for (const auto& row : rows) EXPECT_EQ(row.size(), 9u + 2u * kSweepFrequencies);
+  for (const auto& row : rows) EXPECT_EQ(row.size(), 10u + 2u * kSweepFrequencies);
   EXPECT_EQ(rows[0][9], "im_1");
   EXPECT_EQ(rows[1][3], "stable");
   EXPECT_EQ(rows[1][5], "");
@@ -279,6 +279,7 @@ TEST(GyroscopicSweepReport, TablesHaveFixedColumns) {
   EXPECT_EQ(rows[2][13], "3.6");  // the third eigenvalue's imaginary part and Krein sign
   EXPECT_EQ(rows[2][14], "1");
   EXPECT_EQ(rows[2][15], "");     // no fourth eigenvalue listed
+  EXPECT_EQ(rows[0].back(), "flags");
 }
 
 // The diagram changes style exactly at the window edges: a stable run to 19.388, a flutter run from there to
