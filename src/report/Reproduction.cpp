@@ -182,6 +182,7 @@ std::vector<ReproductionStage> reproduction_stages(const ReproductionSettings& s
       {"stability in space", [settings](const fs::path& out) { return spatial_section(out, settings.stability_seed); }},
       {"simulations of the paper's Figs. 4 and 5",
        [settings](const fs::path& out) { return simulation_section(out, settings.shooting); }},
+      {"simulations in space", [settings](const fs::path& out) { return space_simulation_section(out, settings.shooting); }},
       {"comparison with data", [settings](const fs::path& out) { return comparison_section(out, settings); }},
   };
 }

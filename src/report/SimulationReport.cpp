@@ -460,4 +460,48 @@ SimulationFiles write_spatial_outputs(const std::filesystem::path& dir, const dy
   return files;
 }
 
+
+std::string space_simulation_section(const std::filesystem::path& out, const shooting::ShootingOptions& shooting) {
+  struct Run {
+    const char* folder;
+    const char* title;
+    double omega;  // rad/s
+    dynamics::SpatialStart start;
+    double duration;  // s
+  };
+  const Run runs[] = {
+      {"simulation3d_stable", "Form 2 at omega = 12 rad/s, undamped: gyroscopically stabilized", 12.0,
+       dynamics::SpatialStart::Eigenvector, 20.0},
+      {"simulation3d_flutter", "Form 2 at alpha = 20, undamped: inside the flutter window",
+       std::sqrt(20.0 * chain::kPaperChain.gravity / chain::kPaperChain.length), dynamics::SpatialStart::OutOfPlane,
+       36.0},
+  };
+  std::ostringstream md;
+  md << "## Dynamics in space\n\nThe chain in space (Coriolis forces), undamped, 16 elements, displaced by 1e-4 l "
+        "from the discrete equilibrium, integrated by the midpoint rule at 0.01 s.\n\n";
+  for (const Run& run : runs) {
+    dynamics::SpatialSimulationOptions o;
+    o.run = dynamics::paper_case(2);
+    o.run.cable = chain::kPaperChain.properties(run.omega);
+    o.run.shooting = shooting;
+    o.run.elements = 16;
+    o.run.damping = 0.0;
+    o.run.duration = run.duration;
+    o.run.perturbation = 1e-4;
+    o.start = run.start;
+    o.scheme = dynamics::default_scheme(o.run, o.start);
+    const std::filesystem::path dir = out / run.folder;
+    ensure_writable_directory(dir);
+    // The notes of thinned files are the figures' business here: the report links the summary.
+    const dynamics::SpatialSimulation r = dynamics::simulate_in_space(o);
+    write_spatial_outputs(dir, o, r, {.gif = false});
+    const auto rate = [](double v) { return std::isfinite(v) ? format_number(v, 4) + " 1/s" : std::string("none"); };
+    md << "### " << run.title << "\n\n[summary.json](" << run.folder << "/summary.json): largest distance from the "
+       << "equilibrium " << format_number(r.max_distance / o.run.perturbation, 3) << " eps, growth rate predicted "
+       << rate(r.growth_rate_predicted) << ", measured " << rate(r.growth_rate_measured) << ", energy drift " << format_number(r.energy_drift, 2) << " of |E|.\n\n![history](" << run.folder
+       << "/history.png)\n\n![from above](" << run.folder << "/top_view.png)\n\n";
+  }
+  return md.str();
+}
+
 }  // namespace helicoseir::report

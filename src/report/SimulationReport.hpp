@@ -66,4 +66,9 @@ SimulationFiles write_simulation_outputs(const std::filesystem::path& dir, const
 SimulationFiles write_spatial_outputs(const std::filesystem::path& dir, const dynamics::SpatialSimulationOptions& options,
                                       const dynamics::SpatialSimulation& result, const SimulationReportSettings& settings);
 
+// reproduce's runs in space: the gyroscopically stabilized form 2 (omega = 12 rad/s, 20 s) and form 2 in its
+// flutter window (alpha = 20, 36 s), undamped, into out/simulation3d_stable and out/simulation3d_flutter;
+// returns report.md's section.
+std::string space_simulation_section(const std::filesystem::path& out, const shooting::ShootingOptions& shooting);
+
 }  // namespace helicoseir::report
