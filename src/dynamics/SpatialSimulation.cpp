@@ -107,8 +107,9 @@ Vector eigenvector_direction(const SpatialModel& model, const Vector& q_eq, cons
 
 SpatialPrediction summarize(const gyroscopic::GyroscopicSpectrum& damped, const gyroscopic::GyroscopicSpectrum& undamped) {
   SpatialPrediction p;
-  p.converged = damped.converged() && undamped.converged();
-  if (!p.converged) throw ConvergenceError("the gyroscopic spectrum of the start form failed: " + damped.detail + undamped.detail);
+  if (!damped.converged() || !undamped.converged()) {
+    throw ConvergenceError("the gyroscopic spectrum of the start form failed: " + damped.detail + undamped.detail);
+  }
   p.unstable_count = damped.unstable_count;
   p.growth_rate = damped.growth_rate;
   p.frequency = damped.frequency;

@@ -74,7 +74,6 @@ struct SpatialSample {
 
 // The linear verdict at the start form, from the gyroscopic spectrum with the run's damping (1/time).
 struct SpatialPrediction {
-  bool converged = false;
   int unstable_count = 0;         // eigenvalues with positive real part, symmetry excluded
   double growth_rate = 0.0;       // Re of the most unstable eigenvalue; 0 when stable
   double frequency = 0.0;         // its |Im|: 0 for a divergence or a stable state
