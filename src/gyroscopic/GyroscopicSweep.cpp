@@ -191,8 +191,13 @@ class BranchSweep {
     const double tolerance = options_.edge_tolerance;
     double fa = edge_function(at(a)), fb = edge_function(at(b));
     int kept = 0;  // +1: a kept last step, -1: b kept
+    double width_before = 2.0 * (b - a);
     while (b - a > tolerance) {
-      double x = fa != fb ? b - fb * (b - a) / (fb - fa) : 0.5 * (a + b);
+      // Bisection after a step that did not halve the bracket (a test function that is not smooth,
+      // e.g. its nearest pair changing, cannot then stall the secant).
+      const bool bisect = b - a > 0.5 * width_before;
+      width_before = b - a;
+      double x = !bisect && fa != fb ? b - fb * (b - a) / (fb - fa) : 0.5 * (a + b);
       if (!(x > a && x < b)) x = 0.5 * (a + b);
       x = std::clamp(x, a + 0.5 * tolerance, b - 0.5 * tolerance);
       ++branch_.edge_states;
