@@ -17,7 +17,12 @@ std::string figure_preamble() {
   return "set datafile separator ','\n"
          "set key autotitle columnhead\n"
          "set grid lc rgb '#dddddd'\n"
-         "set border lw 1.2\n";
+         "set border lw 1.2\n"
+         // Okabe and Ito's palette: told apart by colour-blind readers and in print (the default's mode-5
+         // yellow vanishes on white). Modes 1, 2, ... take these in order; black stays the vertical state's.
+         "set linetype 1 lc rgb '#0072B2'\nset linetype 2 lc rgb '#D55E00'\nset linetype 3 lc rgb '#009E73'\n"
+         "set linetype 4 lc rgb '#CC79A7'\nset linetype 5 lc rgb '#E69F00'\nset linetype 6 lc rgb '#56B4E9'\n"
+         "set linetype 7 lc rgb '#7F7F7F'\nset linetype 8 lc rgb '#A6761D'\nset linetype cycle 8\n";
 }
 
 namespace {
@@ -88,7 +93,7 @@ class Rendering {
         fd_(::open(file_.path().c_str(), O_WRONLY | O_CREAT | (file_.direct() ? O_APPEND : O_TRUNC), 0644)) {
     if (fd_ < 0) return;  // nothing to render into: finish() reports it
     gnuplot_ = std::make_unique<Gnuplot>(gnuplot_command(sources.path()));
-    *gnuplot_ << "set terminal " << terminal << " size " << f.width << "," << f.height << "\n"
+    *gnuplot_ << "set terminal " << terminal << "\n"
               << "set output '/dev/fd/" << fd_ << "'\n"
               << "load " << gnuplot_quoted(f.name + ".gp") << "\n"
               << "set output\n";
@@ -116,6 +121,27 @@ class Rendering {
   std::unique_ptr<Gnuplot> gnuplot_;
 };
 
+// Every figure in three forms: PNG at twice its nominal size (print resolution: 2000 pixels across a page
+// width is about 290 dpi), SVG and PDF (vector, for the paper), all with the same proportions, so that one
+// script's layout holds in each.
+struct Terminal {
+  const char* setting;
+  const char* extension;
+  double units_per_pixel;  // the terminal's size unit per nominal pixel (PDF sizes are in inches)
+  const char* unit;
+};
+constexpr Terminal kTerminals[] = {
+    {"pngcairo enhanced font 'Sans,12' fontscale 2 linewidth 2 pointscale 2", ".png", 2.0, ""},
+    {"svg enhanced font 'Sans,12' background rgb 'white'", ".svg", 1.0, ""},
+    {"pdfcairo enhanced font 'Sans,12'", ".pdf", 1.0 / 72.0, "in"},
+};
+
+std::string terminal_setting(const Terminal& t, const Figure& f) {
+  std::ostringstream s;
+  s << t.setting << " size " << f.width * t.units_per_pixel << t.unit << ',' << f.height * t.units_per_pixel << t.unit;
+  return s.str();
+}
+
 }  // namespace
 
 void set_rendering(bool enabled) { g_rendering = enabled; }
@@ -138,13 +164,13 @@ void write_sources(const fs::path& dir, const Figure& f) {
 bool render(const fs::path& dir, const std::vector<Figure>& figures) {
   for (const Figure& f : figures) write_sources(dir, f);
   if (!g_rendering || !gnuplot_available()) return false;
-  // Every figure's PNG and SVG render concurrently, one gnuplot each.
+  // Every figure's PNG, SVG and PDF render concurrently, one gnuplot each.
   const ScriptFolder sources(dir, figures);
   std::vector<std::unique_ptr<Rendering>> renderings;
   for (const Figure& f : figures) {
-    renderings.push_back(std::make_unique<Rendering>(dir, sources, f, "pngcairo enhanced font 'Sans,12'", ".png"));
-    renderings.push_back(std::make_unique<Rendering>(dir, sources, f,
-                                                     "svg enhanced font 'Sans,12' background rgb 'white'", ".svg"));
+    for (const Terminal& t : kTerminals) {
+      renderings.push_back(std::make_unique<Rendering>(dir, sources, f, terminal_setting(t, f), t.extension));
+    }
   }
   bool all_done = true;
   for (const auto& r : renderings) all_done = r->finish() && all_done;
@@ -155,7 +181,9 @@ bool render_animation(const fs::path& dir, const Figure& animation, int delay) {
   write_sources(dir, animation);
   if (!g_rendering || !gnuplot_available()) return false;
   const ScriptFolder sources(dir, {animation});
-  Rendering gif(dir, sources, animation, "gif animate delay " + std::to_string(delay) + " font 'Sans,11'", ".gif");
+  const std::string terminal = "gif animate delay " + std::to_string(delay) + " font 'Sans,11' size " +
+                               std::to_string(animation.width) + "," + std::to_string(animation.height);
+  Rendering gif(dir, sources, animation, terminal, ".gif");
   return gif.finish();
 }
 

@@ -1,5 +1,5 @@
 #pragma once
-// A figure is its data plus a gnuplot script; both are written beside the rendered PNG and SVG so that
+// A figure is its data plus a gnuplot script; both are written beside the rendered PNG, SVG and PDF so that
 // users can restyle it (`gnuplot NAME.gp` after choosing a terminal). Rendering goes through
 // gnuplot-iostream; every file is written atomically.
 #include <filesystem>
@@ -14,10 +14,10 @@ struct DataFile {
 };
 
 struct Figure {
-  std::string name;             // base name: NAME.gp, NAME.png, NAME.svg
+  std::string name;             // base name: NAME.gp, NAME.png, NAME.svg, NAME.pdf
   std::string script;           // gnuplot commands that plot, data files referenced by their names
   std::vector<DataFile> data;   // written before the script is run
-  int width = 1000;             // pixels (PNG) or points (SVG)
+  int width = 1000;             // nominal pixels: SVG points; the PNG has twice as many, the PDF 1/72 in each
   int height = 700;
 };
 
@@ -28,7 +28,7 @@ std::string figure_preamble();
 // and benchmarks skip gnuplot, and the figures can still be drawn later from what was written.
 void set_rendering(bool enabled);
 
-// Writes the data files and NAME.gp into `dir`, then NAME.png and NAME.svg when gnuplot is available.
+// Writes the data files and NAME.gp into `dir`, then NAME.png, NAME.svg and NAME.pdf when gnuplot is available.
 // Returns false (and writes only data and script) when gnuplot is missing or fails.
 bool render(const std::filesystem::path& dir, const Figure& figure);
 // The same for several figures, all rendered concurrently; true when every one was drawn.

@@ -13,27 +13,44 @@ namespace {
 
 using compare::Quantity;
 
-// The data that can be drawn in the (alpha, y_free) plane: free-end radii, and critical values on the axis.
+// The data that can be drawn in the (alpha, y_free) plane: free-end radii, and critical values on the axis,
+// each with its relative residual (data - model) / model for the panel below the diagram.
 DiagramOverlay data_overlay(const std::vector<compare::Residual>& residuals) {
   std::ostringstream csv;
-  csv << "alpha,y_free,alpha_uncertainty,y_uncertainty\n";
+  csv << "alpha,y_free,alpha_uncertainty,y_uncertainty,relative_residual,relative_uncertainty\n";
   int rows = 0;
   for (const auto& r : residuals) {
     const compare::DataPoint& p = r.data;
     const double u = p.uncertainty.value_or(0.0);
     if (p.quantity == Quantity::YFree) {
-      csv << format_number(*p.alpha) << ',' << format_number(p.value) << ",0," << format_number(u) << '\n';
+      csv << format_number(*p.alpha) << ',' << format_number(p.value) << ",0," << format_number(u);
     } else if (p.quantity == Quantity::AlphaCritical) {
-      csv << format_number(p.value) << ",0," << format_number(u) << ",0\n";
+      csv << format_number(p.value) << ",0," << format_number(u) << ",0";
     } else {
       continue;
     }
+    csv << ',' << format_number(r.relative.value_or(NAN)) << ',' << format_number(u / std::abs(r.model)) << '\n';
     ++rows;
   }
   if (rows == 0) return {};
   return {{{"comparison_points.csv", csv.str()}},
-          {"'comparison_points.csv' using 1:2:3:4 with xyerrorbars pt 5 ps 0.9 lc rgb 'red' "
+          {"'comparison_points.csv' using 1:2:3:4 with xyerrorbars pt 5 ps 0.8 lc rgb '#333333' "
            "title 'data (y_{free}, alpha_{critical})'"}};
+}
+
+// The diagram with the data above, their relative residuals below on the same alpha axis (the margins are
+// fixed so that the axes line up).
+output::Figure comparison_figure(const compare::Comparison& c, bool log_alpha) {
+  const DiagramOverlay overlay = data_overlay(c.residuals);
+  output::Figure f = diagram_figure(c.diagram, log_alpha, "comparison", overlay);
+  if (overlay.plots.empty()) return f;
+  f.height = 950;
+  f.script = "set multiplot\nset lmargin 11\nset rmargin 4\nset origin 0, 0.3\nset size 1, 0.7\n" + f.script +
+             "set origin 0, 0\nset size 1, 0.3\nunset title\nunset key\nset xrange [GPVAL_X_MIN:GPVAL_X_MAX]\n"
+             "set yrange [*:*]\nset ylabel '(data - model) / model'\nset format y '%g'\n"
+             "plot 0 with lines lc rgb 'gray40' notitle, 'comparison_points.csv' using 1:5:6 with yerrorbars "
+             "pt 5 ps 0.8 lc rgb '#333333' notitle\nunset multiplot\n";
+  return f;
 }
 
 std::vector<compare::DataPoint> checked(std::vector<compare::DataPoint> data, const std::string& name) {
@@ -53,7 +70,7 @@ std::vector<compare::DataPoint> parse_checked_data(std::string_view text, const 
 
 bool write_comparison(const std::filesystem::path& dir, const compare::Comparison& c, bool log_alpha) {
   write_file_atomically(dir / "residuals.csv", compare::residuals_csv(c.residuals));
-  return output::render(dir, diagram_figure(c.diagram, log_alpha, "comparison", data_overlay(c.residuals)));
+  return output::render(dir, comparison_figure(c, log_alpha));
 }
 
 std::string comparison_summary(const compare::Comparison& c, const std::string& data, const std::string& out) {
@@ -74,7 +91,9 @@ std::string comparison_summary(const compare::Comparison& c, const std::string& 
   s << "compare: " << c.residuals.size() << " data rows from " << data << "; max |relative residual| "
     << worst_relative << " (line " << line_relative << ")";
   if (line_sigma > 0) s << ", max |residual| / uncertainty " << worst_sigma << " (line " << line_sigma << ")";
-  s << "; wrote " << out << "/{residuals.csv,comparison.png,comparison.svg}\n";
+  s << "; wrote " << out << "/{residuals.csv,branches.csv,special_points.csv"
+    << (data_overlay(c.residuals).plots.empty() ? "" : ",comparison_points.csv")
+    << ",comparison.gp,comparison.png,comparison.svg,comparison.pdf}\n";
   return s.str();
 }
 

@@ -86,7 +86,7 @@ output::Figure diagram_figure(const BifurcationDiagram& d, bool log_alpha, const
   gp << "set title 'Bifurcation diagram of the planar helicoseir'\n"
         "set xlabel 'alpha = omega^2 l / g (dimensionless)'\n"
         "set ylabel 'y_{free} / l (free-end radius, dimensionless)'\n"
-        "set key outside right top\n"
+        "set key outside bottom center horizontal maxcols 4 samplen 2.5\n"
         "set yrange [-0.05:1.05]\n";
   if (log_alpha) gp << "set logscale x\n";
   gp << "plot 'branches.csv' using 2:(column(1) == 0 ? $4 : NaN) with lines lw 2 lc rgb 'black' "
@@ -185,8 +185,9 @@ std::string diagram_summary(const BifurcationDiagram& d, double seconds, const s
     << (d.branches.size() == 2 ? " mode), " : " modes), ") << d.point_count() << " points, "
     << count[SpecialType::BranchPoint] << " BP, " << count[SpecialType::Fold] << " LP, " << count[SpecialType::Label]
     << " UZ in " << seconds << " s; wrote " << out << "/{branches.csv,special_points.csv"
-    << (files.onset ? ",onset_law.csv" : "") << (drawn ? ",diagram.png,diagram.svg" : ",diagram.gp")
-    << (files.shapes ? (drawn ? ",shapes.png,shapes.svg" : ",shapes.csv,shapes.gp") : "") << "}\n";
+    << (files.onset ? ",onset_law.csv" : "") << ",diagram.gp" << (drawn ? ",diagram.png,diagram.svg,diagram.pdf" : "")
+    << (files.shapes ? std::string(",shapes.csv,shapes.gp") + (drawn ? ",shapes.png,shapes.svg,shapes.pdf" : "") : "")
+    << "}\n";
   return s.str();
 }
 

@@ -1,5 +1,8 @@
 #include "report/Json.hpp"
 
+#include <algorithm>
+#include <cctype>
+#include <cstdlib>
 #include <sstream>
 
 #include "common/Format.hpp"
@@ -82,7 +85,39 @@ void write_shape_csv(std::ostream& out, const shooting::Equilibrium& e) {
   }
 }
 
-std::string dump(const nlohmann::ordered_json& j) { return j.dump(2) + "\n"; }
+namespace {
+
+// nlohmann's float printing (Grisu2) is not always the shortest round-trip form: 2.40482555769577, already
+// rounded to 15 digits, comes out as 2.4048255576957702. Every non-integer number token outside a string is
+// therefore written again by format_number, the formatter of every CSV.
+std::string with_numbers_formatted(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  bool in_string = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      out.push_back(c);
+      if (c == '\\') out.push_back(text[++i]);
+      else if (c == '"') in_string = false;
+      continue;
+    }
+    if (c == '"') in_string = true;
+    if (c != '-' && !std::isdigit(static_cast<unsigned char>(c))) {
+      out.push_back(c);
+      continue;
+    }
+    const std::size_t end = std::min(text.find_first_not_of("0123456789+-.eE", i), text.size());
+    const std::string token = text.substr(i, end - i);
+    out += token.find_first_of(".eE") == std::string::npos ? token : format_number(std::strtod(token.c_str(), nullptr));
+    i = end - 1;
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string dump(const nlohmann::ordered_json& j) { return with_numbers_formatted(j.dump(2)) + "\n"; }
 
 std::vector<CriticalRow> critical_rows(const std::vector<linear::CriticalValue>& table) {
   std::vector<CriticalRow> rows;

@@ -25,7 +25,8 @@ void add_nodes_json(nlohmann::ordered_json& j, const shooting::NodeStructure& no
 std::string key_value_text(const nlohmann::ordered_json& j);
 // s,x,y,phi,tension
 void write_shape_csv(std::ostream& out, const shooting::Equilibrium& e);
-// Dumps JSON with two-space indent and a trailing newline.
+// Dumps JSON with two-space indent, every non-integer number written by format_number (15 significant
+// digits, the form of every CSV), and a trailing newline.
 std::string dump(const nlohmann::ordered_json& j);
 
 // A critical value and, for the modes the tool traces (alpha_n <= kMaxAlpha), its pitchfork coefficients.

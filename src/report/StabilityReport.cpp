@@ -7,8 +7,10 @@
 
 #include "common/AtomicFile.hpp"
 #include "common/Format.hpp"
+#include "common/Errors.hpp"
 #include "output/Figure.hpp"
 #include "shooting/ContinuumReference.hpp"
+#include "shooting/ShootingSolver.hpp"
 
 namespace helicoseir::report {
 
@@ -34,34 +36,103 @@ std::string flags(const ancf::EquilibriumStability& p) {
   return f;
 }
 
-// Runs of constant stability along each branch (starting at its branch point y = 0), as CSV blocks
-// separated by blank lines so that gnuplot draws each run as one line; neighbouring runs share a point.
+struct DrawnPoint {
+  double alpha, y;
+};
+struct StabilityRun {
+  bool stable;
+  std::vector<DrawnPoint> points;
+};
+
+// Where a branch's drawing changes style, so that it changes where its stability does: for the vertical
+// state at the branch points alpha_n (its count steps up there), elsewhere halfway between the samples.
+std::vector<double> vertical_state_breaks(double alpha_max) {
+  const shooting::ContinuumReference continuum;
+  std::vector<double> breaks;
+  for (int n = 1; continuum.mode_exists(n, alpha_max); ++n) breaks.push_back(continuum.critical_alpha(n));
+  return breaks;
+}
+
+// The vertical state from alpha = 0, cut at each alpha_n; a piece is stable when its samples are (a piece
+// without samples, narrower than the sampling, takes the continuum's verdict: stable only below alpha_1).
+std::vector<StabilityRun> vertical_state_runs(const ancf::BranchStability& b) {
+  const double alpha_max = b.points.back().alpha;
+  std::vector<double> edges = {0.0};
+  for (double a : vertical_state_breaks(alpha_max)) edges.push_back(a);
+  edges.push_back(alpha_max);
+  std::vector<StabilityRun> runs;
+  for (std::size_t k = 0; k + 1 < edges.size(); ++k) {
+    bool any = false, stable = true;
+    for (const auto& p : b.points) {
+      if (p.alpha > edges[k] && p.alpha <= edges[k + 1]) {
+        any = true;
+        stable = stable && p.modal.unstable_count == 0;
+      }
+    }
+    if (!any) stable = k == 0;
+    if (!runs.empty() && runs.back().stable == stable) {
+      runs.back().points.push_back({edges[k + 1], 0.0});
+    } else {
+      runs.push_back({stable, {{edges[k], 0.0}, {edges[k + 1], 0.0}}});
+    }
+  }
+  return runs;
+}
+
+// The drawn line steps by at most this in y (per l): the sweep's samples are even in alpha, and near onset
+// the branch rises like a square root, which straight lines between them would turn into a wedge.
+constexpr double kDrawnStep = 0.01;
+
+// Points of the continuum branch (shooting) strictly between two drawn points, even in sqrt(alpha - from)
+// after the branch point and even in alpha elsewhere; their y has the sign of `to`'s.
+void add_continuum_points(const shooting::ShootingSolver& solver, int mode, DrawnPoint from, DrawnPoint to,
+                          bool from_branch_point, std::vector<DrawnPoint>& out) {
+  const int steps = static_cast<int>(std::ceil(std::abs(to.y - from.y) / kDrawnStep));
+  for (int k = 1; k < steps; ++k) {
+    const double t = static_cast<double>(k) / steps;
+    const double alpha = from.alpha + (to.alpha - from.alpha) * (from_branch_point ? t * t : t);
+    try {
+      out.push_back({alpha, std::copysign(std::abs(solver.solve(alpha, mode).y_free), to.y)});
+    } catch (const ConvergenceError&) {
+      // a point not drawn: the line goes straight there
+    }
+  }
+}
+
+// A branch from its branch point (y = 0) through its samples, a new run wherever the verdict changes; between
+// the samples the line follows the continuum branch.
+std::vector<StabilityRun> branch_runs(const ancf::BranchStability& b) {
+  const shooting::ShootingSolver solver;
+  std::vector<StabilityRun> runs = {{b.points.front().modal.unstable_count == 0, {{b.alpha_start, 0.0}}}};
+  for (const auto& p : b.points) {
+    const bool stable = p.modal.unstable_count == 0;
+    const DrawnPoint last = runs.back().points.back(), next = {p.alpha, p.y_free};
+    if (stable != runs.back().stable) {
+      const DrawnPoint middle = {0.5 * (last.alpha + next.alpha), 0.5 * (last.y + next.y)};
+      runs.back().points.push_back(middle);
+      runs.push_back({stable, {middle}});
+    } else {
+      add_continuum_points(solver, b.mode, last, next, last.alpha == b.alpha_start, runs.back().points);
+    }
+    runs.back().points.push_back(next);
+  }
+  return runs;
+}
+
+// The runs as CSV blocks separated by blank lines, so that gnuplot draws each run as one line.
 std::pair<std::string, std::string> stability_runs(const std::vector<ancf::BranchStability>& branches) {
   std::ostringstream stable, unstable;
   stable << "mode,alpha,y_free\n";
   unstable << "mode,alpha,y_free\n";
   for (const auto& b : branches) {
     if (b.points.empty()) continue;
-    struct Row {
-      double alpha, y;
-      bool stable;
-    };
-    std::vector<Row> rows;
-    const bool first_stable = b.points.front().modal.unstable_count == 0;
-    if (b.mode > 0) rows.push_back({b.alpha_start, 0.0, first_stable});
-    for (const auto& p : b.points) rows.push_back({p.alpha, p.y_free, p.modal.unstable_count == 0});
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-      std::ostringstream& target = rows[i].stable ? stable : unstable;
-      if (i > 0 && rows[i].stable != rows[i - 1].stable) {
-        // close the previous run at this point and open the new one at the previous point
-        std::ostringstream& previous = rows[i - 1].stable ? stable : unstable;
-        previous << b.mode << ',' << format_number(rows[i].alpha) << ',' << format_number(rows[i].y) << "\n\n";
-        target << b.mode << ',' << format_number(rows[i - 1].alpha) << ',' << format_number(rows[i - 1].y) << '\n';
+    for (const StabilityRun& run : b.mode == 0 ? vertical_state_runs(b) : branch_runs(b)) {
+      std::ostringstream& target = run.stable ? stable : unstable;
+      for (const DrawnPoint& p : run.points) {
+        target << b.mode << ',' << format_number(p.alpha) << ',' << format_number(p.y) << '\n';
       }
-      target << b.mode << ',' << format_number(rows[i].alpha) << ',' << format_number(rows[i].y) << '\n';
+      target << '\n';
     }
-    stable << '\n';
-    unstable << '\n';
   }
   return {stable.str(), unstable.str()};
 }
@@ -74,7 +145,8 @@ output::Figure diagram_figure(const std::vector<ancf::BranchStability>& branches
   std::ostringstream s;
   s << "set title 'Planar equilibria and their ANCF stability (mirror branches -y drawn alike)'\n"
        "set xlabel 'alpha = omega^2 l / g'\nset ylabel 'free-end radius y_{free} / l'\n"
-       "set key at graph 0.97, graph 0.92 right top box opaque\nplot ";
+       "set key outside bottom center horizontal maxcols 4 samplen 2.5\n"
+       "set autoscale yfix\nset offsets 0, 0, graph 0.06, graph 0.06\nplot ";
   for (const auto& b : branches) {
     if (b.points.empty()) continue;
     const std::string colour = b.mode == 0 ? "'black'" : std::to_string(b.mode);
@@ -103,18 +175,27 @@ output::Figure eigenvalue_figure(const std::vector<ancf::BranchStability>& branc
   f.width = 420 * columns;
   f.height = 340 * rows;
   std::ostringstream s;
-  s << "set multiplot layout " << rows << "," << columns
+  // Fixed margins make every panel the same size whatever its tick labels; one key for all panels (the
+  // colours mean the same in each), below them, where it covers no data.
+  const double key_band = 0.3 / (rows + 1);  // of the figure's height, for the key and the last x label
+  s << "set multiplot layout " << rows << "," << columns << " margins 0.08, 0.98, " << key_band + 0.06 << ", "
+    << 1.0 - 0.3 / (rows + 1) << " spacing 0.09, " << 0.5 / (rows + 1)
     << " title 'Lowest eigenvalues of K v = lambda M v along each branch (lambda < 0: divergence)'\n"
-    << "set xlabel 'alpha'\nset ylabel 'lambda / (g/l)'\nset key bottom left font ',9'\n";
+    << "set xlabel 'alpha'\nset ylabel 'lambda / (g/l)'\n"
+    << "set key at screen 0.5, screen 0.02 center bottom horizontal maxcols 4 samplen 2\n";
   const int shown = std::min(eigenvalues, 4);
+  bool first = true;
   for (const auto& b : branches) {
     if (b.points.empty()) continue;
-    s << "set title '" << (b.mode == 0 ? std::string("vertical state") : "mode " + std::to_string(b.mode)) << "'\n"
+    s << (first ? "" : "unset key\n") << "set title '"
+      << (b.mode == 0 ? std::string("vertical state") : "mode " + std::to_string(b.mode)) << "'\n"
       << "plot 0 with lines lc 'gray' notitle";
     for (int k = 1; k <= shown; ++k) {
-      s << ", 'stability.csv' using 2:($1==" << b.mode << " ? column(" << 7 + k << ") : NaN) with linespoints pt 7 ps 0.4 title 'lambda_" << k << "'";
+      s << ", 'stability.csv' using 2:($1==" << b.mode << " ? column(" << 7 + k << ") : NaN) with linespoints lt "
+        << k << " pt 7 ps 0.4 title 'lambda_" << k << "'";
     }
     s << "\n";
+    first = false;
   }
   s << "unset multiplot\n";
   f.script = s.str();
@@ -123,8 +204,18 @@ output::Figure eigenvalue_figure(const std::vector<ancf::BranchStability>& branc
 
 // The equilibrium and, for each unstable eigenvector, the equilibrium displaced along it (largest nodal
 // displacement 0.15 l), as x (down) against y.
+// The box that holds every drawn curve, so that the panels share their scale and size.
+struct Extent {
+  double y_min = 0.0, y_max = 0.0, x_max = 0.0;
+  void include(double x, double y) {
+    y_min = std::min(y_min, y);
+    y_max = std::max(y_max, y);
+    x_max = std::max(x_max, x);
+  }
+};
+
 output::DataFile unstable_shape_data(const ancf::EquilibriumStability& r, const ancf::AnalysisOptions& analysis,
-                                     const std::string& name) {
+                                     const std::string& name, Extent& extent) {
   const auto model = ancf::make_model(r.alpha, analysis);  // the plane, as the sweep's analysis
   const int unstable = r.modal.unstable_count;
   std::vector<decltype(model.centerline(r.q, 4))> curves = {model.centerline(r.q, 4)};
@@ -141,6 +232,7 @@ output::DataFile unstable_shape_data(const ancf::EquilibriumStability& r, const 
   for (std::size_t i = 0; i < curves[0].size(); ++i) {
     for (std::size_t c = 0; c < curves.size(); ++c) {
       out << (c ? "," : "") << format_number(curves[c][i][0]) << ',' << format_number(curves[c][i][1]);
+      extent.include(curves[c][i][0], curves[c][i][1]);
     }
     out << '\n';
   }
@@ -160,13 +252,20 @@ output::Figure unstable_modes_figure(const std::vector<PaperCaseStability>& case
   f.width = 1100;
   f.height = 700;
   std::ostringstream s;
-  s << "set multiplot layout 1," << cases.size()
-    << " title 'Paper cases: equilibrium (black) and its unstable eigenvectors (displaced, dashed)'\n"
-    << "set xlabel 'y / l'\nset ylabel 'x / l (down)'\nset yrange [*:*] reverse\nset size ratio -1\n"
-    << "set key bottom right font ',9'\n";
+  s << "set multiplot layout 1," << cases.size() << " margins 0.07, 0.98, 0.24, 0.9 spacing 0.1, 0"
+    << " title 'Paper cases: equilibrium (black) and its unstable eigenvectors (dashed: displaced along each by "
+       "0.15 l at the largest node)'\n"
+    << "set xlabel 'y / l'\nset ylabel 'x / l (down)'\nset size ratio -1\n"
+    << "set xtics 0.1\nset key outside bottom center vertical font ',10'\n";
+  Extent extent;
+  std::vector<output::DataFile> files;
+  for (const auto& [paper, result] : cases) files.push_back(unstable_shape_data(result, analysis, case_file(paper), extent));
+  const double pad = 0.03;
+  s << "set xrange [" << format_number(extent.y_min - pad, 3) << ':' << format_number(extent.y_max + pad, 3) << "]\n"
+    << "set yrange [" << format_number(extent.x_max + pad, 3) << ':' << -pad << "]\n";
+  f.data = files;
   for (const auto& [paper, result] : cases) {
     const std::string file = case_file(paper);
-    f.data.push_back(unstable_shape_data(result, analysis, file));
     s << "set title 'alpha = " << paper.alpha() << ", mode " << paper.mode << "'\n"
       << "plot '" << file << "' using 2:1 with lines lw 2.5 lc 'black' title 'equilibrium'";
     for (int k = 1; k <= result.modal.unstable_count; ++k) {

@@ -332,7 +332,7 @@ check "stability not converged" 3 "did not converge.*residual.*more elements \(-
 expect "diagram SI = dimensionless" cmp -s "$work/da/branches.csv" "$work/dw/branches.csv"
 expect "diagram SI labels" cmp -s "$work/da/special_points.csv" "$work/dw/special_points.csv"
 expect "diagram SI label shapes" cmp -s "$work/da/shapes.csv" "$work/dw/shapes.csv"
-check "stability SI stiffness" 0 '"axial_stiffness": 100000.0' -- stability --mode 1 --alpha 5 --elements 16 --ea 1e6 --density 0.5 --gravity 10 --length 2 --json
+check "stability SI stiffness" 0 '"axial_stiffness": 100000,' -- stability --mode 1 --alpha 5 --elements 16 --ea 1e6 --density 0.5 --gravity 10 --length 2 --json
 check "stability omega" 0 '"omega_rad_s": 12' -- stability --mode 2 --omega 12 --elements 16 --json
 
 # Byte-identical reruns and no temporaries left in output folders.

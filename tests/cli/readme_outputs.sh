@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The README's example commands run into OUTDIR, one folder per command, and a sha256 list of every text
-# output (CSV, JSON, Markdown, gnuplot scripts, SVG, stdout; wall-clock times masked) in OUTDIR/outputs.sha256. Run it with the
+# output (CSV, JSON, Markdown, gnuplot scripts, SVG, stdout; wall-clock times masked; not the PNG, GIF and
+# PDF figures, the PDFs carry cairo's creation time) in OUTDIR/outputs.sha256. Run it with the
 # binaries before and after a change that should not change results: `diff` of the two lists must be empty.
 #   tests/cli/readme_outputs.sh BINARY OUTDIR [EXPECTED]
 # With EXPECTED (a list as this script writes it), the run fails printing the diff when the lists differ:
@@ -33,7 +34,7 @@ run compare compare --data example-comparison.csv --out . --quiet
 run reproduce reproduce --out . --quiet
 # Wall-clock times are the only outputs that differ between two runs of one binary: they are masked.
 mask_times() { sed -E 's/(seconds": |real_time_factor": | in )[0-9.e+-]+/\1T/g' "$1"; }
-(cd "$out" && find . -type f ! -name '*.png' ! -name '*.gif' ! -name outputs.sha256 | LC_ALL=C sort |
+(cd "$out" && find . -type f ! -name '*.png' ! -name '*.gif' ! -name '*.pdf' ! -name outputs.sha256 | LC_ALL=C sort |
   while read -r f; do echo "$(mask_times "$f" | sha256sum | cut -c1-64)  $f"; done >outputs.sha256)
 echo "$(wc -l <"$out/outputs.sha256") files hashed into $out/outputs.sha256"
 [ -z "$expected" ] && exit 0

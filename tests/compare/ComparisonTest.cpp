@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <sstream>
+#include <string>
 
 #include "common/Errors.hpp"
 #include "compare/Comparison.hpp"
@@ -13,15 +14,26 @@
 namespace helicoseir::compare {
 namespace {
 
-TEST(Comparison, ShippedExampleMatchesTheBesselCriticalValues) {
+// The exact rows (the Bessel critical values) match to round-off; each synthetic row is the model's y_free
+// times the (1 + e) its source states, rounded to 4 digits, so its relative residual is e to that rounding.
+TEST(Comparison, ShippedExampleMatchesTheBesselCriticalValuesAndItsStatedNoise) {
   const auto data = read_data_file(std::filesystem::path(HELICOSEIR_SOURCE_DIR) / "analysis/data/example-comparison.csv");
-  ASSERT_EQ(data.size(), 5u);
+  ASSERT_EQ(data.size(), 14u);
   const Comparison c = compare(data, "example.csv");
+  int synthetic = 0;
   for (const Residual& r : c.residuals) {
-    EXPECT_EQ(r.data.quantity, Quantity::AlphaCritical);
     ASSERT_TRUE(r.relative);
-    EXPECT_LT(std::abs(*r.relative), 1e-10) << "line " << r.data.line;
+    if (r.data.quantity == Quantity::AlphaCritical) {
+      EXPECT_LT(std::abs(*r.relative), 1e-10) << "line " << r.data.line;
+      continue;
+    }
+    const std::size_t at = r.data.source.find("(1 ");
+    ASSERT_NE(at, std::string::npos) << "line " << r.data.line << " states no noise: " << r.data.source;
+    const double e = std::stod(r.data.source.substr(at + 3));
+    EXPECT_NEAR(*r.relative, e, 1e-3) << "line " << r.data.line;
+    ++synthetic;
   }
+  EXPECT_EQ(synthetic, 9);
 }
 
 // Data placed at known distances from critical values computed here from the zeros of J0 as printed in

@@ -63,7 +63,8 @@ class HostileFolder : public testing::TestWithParam<const char*> {
     EXPECT_TRUE(drawn);
     EXPECT_EQ(read(dir_ / "line.png").substr(0, 4), "\x89PNG");
     EXPECT_NE(read(dir_ / "line.svg").find("</svg>"), std::string::npos);
-    EXPECT_EQ(entries, 4u) << "scratch folder or temporaries left";
+    EXPECT_EQ(read(dir_ / "line.pdf").substr(0, 5), "%PDF-");
+    EXPECT_EQ(entries, 5u) << "scratch folder or temporaries left";
   }
 
   fs::path root_, mark_, dir_;

@@ -3,10 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <sstream>
+#include <string>
 
 #include "common/Errors.hpp"
 #include "common/TestFiles.hpp"
 #include "report/ComparisonReport.hpp"
+#include "shooting/ShootingSolver.hpp"
 
 namespace helicoseir::report {
 namespace {
@@ -51,8 +54,27 @@ TEST(ComparisonReport, WritesResidualsAndTheOverlaidDiagram) {
   fs::create_directories(out);
   write_comparison(out, c, false);
   EXPECT_EQ(test::read(out / "residuals.csv"), compare::residuals_csv(c.residuals));
-  EXPECT_EQ(test::read(out / "comparison_points.csv"),
-            "alpha,y_free,alpha_uncertainty,y_uncertainty\n5,0.95,0,0.02\n7.61781558591552,0,0,0\n");
+  // The residual panel's columns: (data - model) / model and uncertainty / model, the model y_free from
+  // shooting here, alpha_2 = j0,2^2 / 4 (A&S Table 9.5: j0,2 = 5.520078110286311).
+  const double model = shooting::ShootingSolver().solve(5.0, 1).y_free;
+  const double alpha_2 = 5.520078110286311 * 5.520078110286311 / 4;
+  std::istringstream points(test::read(out / "comparison_points.csv"));
+  std::string header, row1, row2;
+  std::getline(points, header);
+  std::getline(points, row1);
+  std::getline(points, row2);
+  EXPECT_EQ(header, "alpha,y_free,alpha_uncertainty,y_uncertainty,relative_residual,relative_uncertainty");
+  double a, y, ua, uy, relative, relative_u;
+  char comma;
+  std::istringstream(row1) >> a >> comma >> y >> comma >> ua >> comma >> uy >> comma >> relative >> comma >> relative_u;
+  EXPECT_EQ(a, 5.0);
+  EXPECT_EQ(y, 0.95);
+  EXPECT_NEAR(relative, (0.95 - model) / model, 1e-12);
+  EXPECT_NEAR(relative_u, 0.02 / model, 1e-12);
+  std::istringstream(row2) >> a >> comma >> y >> comma >> ua >> comma >> uy >> comma >> relative >> comma >> relative_u;
+  EXPECT_NEAR(a, alpha_2, 1e-13 * alpha_2);
+  EXPECT_NEAR(relative, (7.61781558591552 - alpha_2) / alpha_2, 1e-13);
+  EXPECT_NE(test::read(out / "comparison.gp").find("using 1:5:6 with yerrorbars"), std::string::npos);
   EXPECT_NE(test::read(out / "comparison.gp").find("'comparison_points.csv' using 1:2:3:4 with xyerrorbars"),
             std::string::npos);
   EXPECT_TRUE(fs::exists(out / "branches.csv"));
@@ -76,6 +98,7 @@ TEST(ComparisonReport, SummaryNamesTheWorstRows) {
   const auto residual = [](int line, std::optional<double> relative, std::optional<double> in_uncertainty) {
     compare::Residual r;
     r.data.line = line;
+    r.data.quantity = compare::Quantity::TTop;  // not drawn: no comparison_points.csv
     r.relative = relative;
     r.in_uncertainty = in_uncertainty;
     return r;
@@ -83,11 +106,12 @@ TEST(ComparisonReport, SummaryNamesTheWorstRows) {
   c.residuals = {residual(2, 0.01, std::nullopt), residual(3, -0.5, 1.0), residual(4, 0.2, -3.0)};
   EXPECT_EQ(comparison_summary(c, "d.csv", "out"),
             "compare: 3 data rows from d.csv; max |relative residual| 0.5 (line 3), max |residual| / uncertainty 3 "
-            "(line 4); wrote out/{residuals.csv,comparison.png,comparison.svg}\n");
+            "(line 4); wrote out/{residuals.csv,branches.csv,special_points.csv,comparison.gp,comparison.png,"
+            "comparison.svg,comparison.pdf}\n");
   c.residuals = {residual(7, 0.25, std::nullopt)};
   EXPECT_EQ(comparison_summary(c, "d.csv", "o"),
             "compare: 1 data rows from d.csv; max |relative residual| 0.25 (line 7); wrote "
-            "o/{residuals.csv,comparison.png,comparison.svg}\n");
+            "o/{residuals.csv,branches.csv,special_points.csv,comparison.gp,comparison.png,comparison.svg,comparison.pdf}\n");
 }
 
 }  // namespace

@@ -145,8 +145,8 @@ TEST_F(DiagramReport, SummaryCountsThePointsAndNamesTheFilesWritten) {
   const std::string points = std::to_string(d().point_count());
   EXPECT_EQ(diagram_summary(d(), 1.25, "out", {.shapes = true}, true),
             "diagram: 6 branches (vertical state and 5 modes), " + points +
-                " points, 9 BP, 0 LP, 7 UZ in 1.25 s; wrote out/{branches.csv,special_points.csv,diagram.png,"
-                "diagram.svg,shapes.png,shapes.svg}\n");
+                " points, 9 BP, 0 LP, 7 UZ in 1.25 s; wrote out/{branches.csv,special_points.csv,diagram.gp,diagram.png,"
+                "diagram.svg,diagram.pdf,shapes.csv,shapes.gp,shapes.png,shapes.svg,shapes.pdf}\n");
   EXPECT_EQ(diagram_summary(d(), 2, "o", {}, false),
             "diagram: 6 branches (vertical state and 5 modes), " + points +
                 " points, 9 BP, 0 LP, 7 UZ in 2 s; wrote o/{branches.csv,special_points.csv,diagram.gp}\n");
