@@ -19,6 +19,7 @@ if(HELICOSEIR_SANITIZE)
 endif()
 
 include(cmake/Dependencies.cmake)
+include(cmake/Python.cmake)
 include(GNUInstallDirs)
 
 include(cmake/Stages.cmake)
@@ -31,7 +32,7 @@ add_library(helicoseir::helicoseir ALIAS helicoseir_lib)
 target_compile_definitions(helicoseir_lib INTERFACE HELICOSEIR_VERSION="${PROJECT_VERSION}")
 
 # The stages in layer order: each may depend only on stages before it (cmake/Stages.cmake).
-foreach(stage common chain linear shooting continuation ancf gyroscopic dynamics compare output report)
+foreach(stage common chain linear shooting continuation lumped ancf gyroscopic dynamics compare output report)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${stage}/CMakeLists.txt)
     add_subdirectory(src/${stage})
   endif()
@@ -41,6 +42,9 @@ get_property(HELICOSEIR_STAGES GLOBAL PROPERTY HELICOSEIR_STAGES)
 list(TRANSFORM HELICOSEIR_STAGES PREPEND helicoseir_ OUTPUT_VARIABLE helicoseir_stage_targets)
 target_link_libraries(helicoseir_lib INTERFACE ${helicoseir_stage_targets})
 add_subdirectory(src/cli)
+if(HELICOSEIR_BUILD_PYTHON)
+  add_subdirectory(src/python)
+endif()
 
 if(HELICOSEIR_BUILD_TESTS)
   enable_testing()
