@@ -334,7 +334,7 @@ std::vector<std::string> write_spatial_outputs(const std::filesystem::path& dir,
   for (const output::Figure& f : figures) {
     for (const output::DataFile& d : f.data) written.push_back(d.name);
     written.push_back(f.name + ".gp");
-    if (drawn) written.insert(written.end(), {f.name + ".png", f.name + ".svg"});
+    if (drawn) written.insert(written.end(), {f.name + ".png", f.name + ".svg", f.name + ".pdf"});
   }
   write_file_atomically(dir / "report.md", spatial_report(sweep, options, drawn));
   written.push_back("report.md");

@@ -129,6 +129,7 @@ std::string stability_section(const fs::path& out, const shooting::ShootingOptio
 // The paper's cases in space, and the window map of the vertical state and modes 1-5 to alpha = 60.
 std::string spatial_section(const fs::path& out, const shooting::ShootingOptions& seed) {
   gyroscopic::GyroscopicSweepOptions sweep;
+  sweep.modes.clear();  // its default is modes 1-5 without the vertical state
   for (int m = 0; m <= kLastMode; ++m) sweep.modes.push_back(m);
   sweep.alpha_max = kDiagramAlphaMax;
   sweep.analysis.elements = default_elements(kDiagramAlphaMax);

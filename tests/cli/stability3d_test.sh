@@ -98,7 +98,8 @@ sweep() { "$bin" stability --3d --modes 1-2 --alpha-max 22 --quiet "$@"; }
 sweep --threads 1 --out "$work/s1" >"$work/s1.out" 2>"$work/s1.err"
 expect "sweep exit 0" test $? -eq 0
 sweep --threads 2 --out "$work/s2" >/dev/null 2>&1
-expect "sweep files for 1 and 2 threads identical" diff -r "$work/s1" "$work/s2"
+# (PDFs carry their creation time: compared are every other file.)
+expect "sweep files for 1 and 2 threads identical" diff -r -x '*.pdf' "$work/s1" "$work/s2"
 expect "windows header" test "$(head -1 "$work/s1/flutter_windows.csv")" = "mode,alpha_start,alpha_end,max_growth,alpha_at_max,frequency"
 expect "mode 2 window edges" awk -F, 'NR > 1 && $1 == 2 { n++; ok = $2 > 19.378 && $2 < 19.398 && $3 > 20.855 && $3 < 20.875 }
   END { exit !(n == 1 && ok) }' "$work/s1/flutter_windows.csv"
@@ -107,9 +108,9 @@ expect "no mesh flags on 64 elements" awk -F, 'NR > 1 && $26 != "" { bad++ } END
 expect "stability3d.csv verdicts" awk -F, 'NR > 1 && $4 != "stable" && $4 != "flutter" && $4 != "divergence" { bad++ } END { exit bad > 0 }' "$work/s1/stability3d.csv"
 listed() { sed -n 's/.*wrote [^{]*{\(.*\)}$/\1/p' "$1" | tr ',' '\n' | LC_ALL=C sort; }
 expect "wrote lists every file" test "$(listed "$work/s1.out")" = "$(ls -A "$work/s1" | LC_ALL=C sort)"
-expect "figures drawn" test -s "$work/s1/diagram_3d.png" -a -s "$work/s1/krein.svg" -a -s "$work/s1/growth_rate.png"
+expect "figures drawn" test -s "$work/s1/diagram_3d.png" -a -s "$work/s1/krein.svg" -a -s "$work/s1/growth_rate.pdf"
 sweep --out "$work/nofig" --no-figures >"$work/nofig.out" 2>/dev/null
-expect "no-figures: no png" test -z "$(find "$work/nofig" -name '*.png' -o -name '*.svg')"
+expect "no-figures: no png" test -z "$(find "$work/nofig" -name '*.png' -o -name '*.svg' -o -name '*.pdf')"
 expect "no-figures: report links none" test -z "$(grep -F '.png' "$work/nofig/report.md")"
 expect "no-figures: wrote lists every file" test "$(listed "$work/nofig.out")" = "$(ls -A "$work/nofig" | LC_ALL=C sort)"
 mkdir -p "$work/cwd" && (cd "$work/cwd" && sweep >"$work/cwd.out" 2>/dev/null)
