@@ -131,7 +131,7 @@ py::object stability(std::optional<double> alpha, long long mode, std::optional<
   const double a = rotation_alpha(alpha, omega, s);
   const int n = integer_in("--mode", mode, 0, kMaxMode);
   if (space != 2 && space != 3) throw InputError("space: " + std::to_string(space) + " is neither 2 (the plane) nor 3");
-  number_from_to("--damping", damping, 0.0, 1000.0, "0 to 1000 (sqrt(g/l), or 1/s with --omega)");
+  number_from_to("--damping", damping, 0.0, 1000.0, "0 to 1000 (sqrt(g/l), or 1/s with --omega or --omega-max)");
   const ChainKeywords k{elements, ea, ei, density, eigenvalues, accuracy, pointwise_strain};
   if (space == 2) {
     if (damping != 0.0) throw InputError("--damping requires --3d");

@@ -103,6 +103,7 @@ run_new=(diagram --modes 1-2 --alpha-max 20 --at 5 --quiet)
 distinct=()
 for f in "$work"/old/*; do
   name=${f##*/}
+  [[ $name == *.pdf ]] && continue  # cairo writes the time into every PDF: two runs' PDFs always differ
   cmp -s "$f" "$work/new/$name" || distinct+=("$name")
 done
 expect "the two runs differ in most files" test "${#distinct[@]}" -ge 5
