@@ -27,4 +27,17 @@ double PhysicalInput::alpha_from_si(const std::string& option, double omega) con
   return helicoseir::alpha_from_si(scales, option, omega);
 }
 
+void add_stiffness_options(CLI::App* command, StiffnessInput& stiffness, const StiffnessDefaults& defaults) {
+  // One wording in every command, as common/Stiffness.hpp defines the meaning.
+  command->add_option("--ea", stiffness.ea, "axial stiffness EA/(mu g l), dimensionless; EA in N with --density; > 0 "
+                      "(default: " + defaults.ea + ")")->transform(kPositive);
+  if (defaults.bending) {
+    command->add_option("--ei", stiffness.ei, "bending stiffness EI/(mu g l^3), dimensionless; EI in N m^2 with "
+                        "--density; >= 0 (default 0)")->transform(number_at_least(0.0, ">= 0"));
+  }
+  const std::string si = defaults.bending ? "--ea and --ei are then SI (N, N m^2)" : "--ea is then SI (N)";
+  command->add_option("--density", stiffness.density, "linear density mu in kg/m, > 0: " + si + ", converted with "
+                      "--length and --gravity (default: " + defaults.density + ")")->transform(kPositive);
+}
+
 }  // namespace helicoseir::cli

@@ -7,6 +7,7 @@
 
 #include "common/Limits.hpp"
 #include "common/Scales.hpp"
+#include "common/Stiffness.hpp"
 
 namespace helicoseir::cli {
 
@@ -25,5 +26,13 @@ struct PhysicalInput {
   // value and the valid omega range when alpha > kMaxAlpha.
   double alpha_from_si(const std::string& option, double omega) const;
 };
+
+// What a command's chain is without --ea and --density, as --help states it; `bending`: it takes --ei.
+struct StiffnessDefaults {
+  std::string ea, density;
+  bool bending;
+};
+// Adds --ea, --ei (with defaults.bending) and --density, in the one meaning of common/Stiffness.hpp.
+void add_stiffness_options(CLI::App* command, StiffnessInput& stiffness, const StiffnessDefaults& defaults);
 
 }  // namespace helicoseir::cli

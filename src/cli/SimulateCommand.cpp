@@ -27,8 +27,7 @@ struct SimulateOptions {
   double damping = chain::kPaperChain.damping;  // gamma, 1/s
   int elements = 32;
   double perturb = 0.0;         // fraction of l along the most unstable eigenvector; 0: the paper's start
-  double density = chain::kPaperChain.density;  // mu, kg/m
-  double ea = chain::kPaperChain.axial_stiffness;  // N
+  StiffnessInput stiffness;     // --ea, --density; default: the paper's chain
   double frame_interval = 0.05; // s between the overlaid positions of frames.png
   bool gif = true;              // animation.gif
   bool space = false;           // --3d: CableModel<3> with the Coriolis forces
@@ -43,8 +42,10 @@ dynamics::ChainSimulationOptions run_options(const SimulateOptions& o) {
   const double alpha = o.input.resolved_alpha();
   dynamics::ChainSimulationOptions r;
   r.cable.length = o.input.scales.length;
-  r.cable.density = o.density;
-  r.cable.axial_stiffness = o.ea;
+  // Only EA / (mu g l) enters the motion; mu sets the unit of the energy (J).
+  r.cable.density = o.stiffness.density.value_or(chain::kPaperChain.density);
+  r.cable.axial_stiffness =
+      o.stiffness.axial_newtons(r.cable.density, o.input.scales, chain::kPaperChain.axial_stiffness);
   r.cable.bending_stiffness = 0.0;
   r.cable.gravity = o.input.scales.gravity;
   r.cable.omega = o.input.scales.omega_from_alpha(alpha);
@@ -140,12 +141,12 @@ void register_simulate(CLI::App& app, Action& action) {
                   "start at the discrete equilibrium displaced by EPS * l along the most unstable eigenvector "
                   "(max |y| = 1), -0.5 to 0.5; 0 (default): the paper's start, the shooting shape")
       ->transform(number_from_to(-0.5, 0.5, "-0.5 to 0.5 (a fraction of l)"));
-  cmd->add_option("--density", o->density,
-                  "linear density mu in kg/m, 1e-6 to 1e6 (default 0.0785: steel, A = 1e-5 m^2); "
-                  "EA / (mu g l) must lie in " + std::string(report::kStiffnessRatioRange))
-      ->transform(number_from_to(1e-6, 1e6, "1e-6 to 1e6 kg/m"));
-  cmd->add_option("--ea", o->ea, "axial stiffness EA in N, 1e-3 to 1e12 (default 1e5: E = 1e10 Pa, A = 1e-5 m^2)")
-      ->transform(number_from_to(1e-3, 1e12, "1e-3 to 1e12 N"));
+  add_stiffness_options(cmd, o->stiffness,
+                        {.ea = "the paper's steel chain, EA = 1e5 N (E = 1e10 Pa, A = 1e-5 m^2), EA/(mu g l) = "
+                               "1.3e5 at l = 1 m; EA/(mu g l) must lie in " + std::string(report::kStiffnessRatioRange),
+                         .density = "the paper's 0.0785 kg/m (steel, A = 1e-5 m^2), --ea dimensionless; only "
+                                    "EA/(mu g l) enters the motion, mu sets the unit of the energy",
+                         .bending = false});
   cmd->add_option("--frame-interval", o->frame_interval,
                   "s between the overlaid positions in frames.png, 0.01 to 1000 (default 0.05; at most 201 "
                   "positions, a longer run shows them farther apart)")

@@ -34,9 +34,7 @@ struct StabilityOptions {
   std::optional<double> omega_max;   // sweep: alpha_max in rad/s, with the scales of `input`
   int points = 50;
   std::optional<int> elements;       // default: report::default_elements(the largest alpha asked for)
-  double ea = 1e6;                   // EA / (mu g l), or EA in N with --density
-  double ei = 0.0;                   // EI / (mu g l^3), or EI in N m^2 with --density
-  std::optional<double> density;     // mu in kg/m: makes --ea and --ei SI
+  StiffnessInput stiffness;          // --ea, --ei, --density (default EA/(mu g l) = 1e6, EI = 0)
   std::optional<int> eigenvalues;    // listed: default 6 in the plane, 12 in space
   bool three_d = false;              // the chain in space: the gyroscopic spectrum of the planar equilibrium
   double damping = 0.0;              // --3d: gamma of D = gamma M, in sqrt(g/l), or 1/s with --omega
@@ -62,9 +60,8 @@ ancf::AnalysisOptions analysis_options(const StabilityOptions& o) {
                                : o.omega_max ? o.input.alpha_from_si("--omega-max", *o.omega_max)
                                              : o.alpha_max;
   a.elements = o.elements ? *o.elements : report::default_elements(largest_alpha);
-  const double force = o.density ? *o.density * o.input.scales.gravity * o.input.scales.length : 1.0;
-  a.axial_stiffness = o.ea / force;
-  a.bending_stiffness = o.ei / (force * o.input.scales.length * o.input.scales.length);
+  a.axial_stiffness = o.stiffness.axial_ratio(o.input.scales, a.axial_stiffness);  // default: the analysis's 1e6
+  a.bending_stiffness = o.stiffness.bending_ratio(o.input.scales);
   a.stability.eigenvalues = o.eigenvalues.value_or(6);
   a.shooting.accuracy = o.accuracy;
   if (o.pointwise_strain) a.discretization.strain_degree = ancf::Discretization::kPointwiseStrain;
@@ -110,7 +107,8 @@ int run_point_in_space(const StabilityOptions& o) {
 
 int run_point(const StabilityOptions& o) {
   if (o.three_d) return run_point_in_space(o);
-  const report::StabilityReportSettings settings{.scales = o.input.scales, .analysis = analysis_options(o)};
+  const report::StabilityReportSettings settings{.scales = o.input.scales, .analysis = analysis_options(o),
+                                                 .si = si_input(o)};
   const ancf::EquilibriumStability r = ancf::analyze_mode(o.input.resolved_alpha(), *o.mode, settings.analysis);
   refuse_locking(o, r);
   print_warnings(r.warnings);
@@ -210,14 +208,12 @@ void register_stability(CLI::App& app, Action& action) {
   cmd->add_option("--elements", o->elements, "ANCF elements, 1 to " + std::to_string(kMaxElements) +
                                                   " (default 64; 256 above alpha = 100, where high modes turn sharply)")
       ->transform(integer_in(1, kMaxElements));
-  cmd->add_option("--ea", o->ea, "axial stiffness EA/(mu g l), default 1e6; EA in N with --density")->transform(kPositive);
+  add_stiffness_options(cmd, o->stiffness, {.ea = "EA/(mu g l) = 1e6, nearly inextensible",
+                                            .density = "none, --ea and --ei dimensionless", .bending = true});
   cmd->add_option("--accuracy", o->accuracy,
                   "relative accuracy of the shooting seed's y_free, else exit 3 (default 1e-8); it matters only "
                   "within about 1e-7 (relative) above alpha_n, where y_free inherits the rounding of alpha")
       ->transform(number_in(0.0, 1.0, "0 < accuracy <= 1"));
-  cmd->add_option("--ei", o->ei, "bending stiffness EI/(mu g l^3), default 0; EI in N m^2 with --density")
-      ->transform(number_at_least(0.0, ">= 0"));
-  cmd->add_option("--density", o->density, "linear density mu in kg/m: --ea and --ei become SI")->transform(kPositive);
   cmd->add_option("--eigenvalues", o->eigenvalues,
                   "lowest eigenvalues reported, 1 to 50 (default 6; with --3d 12, and every unstable one)")
       ->transform(integer_in(1, 50));

@@ -40,6 +40,12 @@ int integer_in(const std::string& option, long long value, long long low, long l
   return static_cast<int>(value);
 }
 
+void check_stiffness_keywords(const StiffnessInput& stiffness) {
+  if (stiffness.ea) number_above("--ea", *stiffness.ea, 0.0, "> 0");
+  if (stiffness.ei) number_at_least("--ei", *stiffness.ei, 0.0, ">= 0");
+  if (stiffness.density) number_above("--density", *stiffness.density, 0.0, "> 0");
+}
+
 PhysicalScales scales(double length, double gravity) {
   return {.length = number_above("--length", length, 0.0, "> 0"),
           .gravity = number_above("--gravity", gravity, 0.0, "> 0")};

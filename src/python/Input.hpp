@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "common/Scales.hpp"
+#include "common/Stiffness.hpp"
 
 namespace helicoseir::python {
 
@@ -22,6 +23,8 @@ double number_from_to(const std::string& option, double value, double low, doubl
 int integer_in(const std::string& option, long long value, long long low, long long high);
 // length and gravity, each > 0.
 PhysicalScales scales(double length, double gravity);
+// The given ones of ea (> 0), ei (>= 0) and density (> 0), as --ea, --ei and --density check them.
+void check_stiffness_keywords(const StiffnessInput& stiffness);
 // alpha (0 < alpha <= 1e4) or omega (> 0, rad/s) with the scales, exactly one of them.
 double rotation_alpha(const std::optional<double>& alpha, const std::optional<double>& omega,
                       const PhysicalScales& scales);

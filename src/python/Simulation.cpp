@@ -4,6 +4,7 @@
 #include <string>
 
 #include "chain/PaperCases.hpp"
+#include "common/Stiffness.hpp"
 #include "dynamics/Simulation.hpp"
 #include "python/Bindings.hpp"
 #include "python/Input.hpp"
@@ -16,12 +17,14 @@ namespace {
 
 using namespace pybind11::literals;
 
-// The keywords of `simulate` besides the rotation rate, in the command line's units (s, 1/s, kg/m, N).
+// The keywords of `simulate` besides the rotation rate, in the command line's units (s, 1/s) and meaning
+// (ea dimensionless unless density is given, common/Stiffness.hpp).
 struct RunKeywords {
   long long mode;
   double time, damping;
   long long elements;
-  double perturb, density, ea;
+  double perturb;
+  StiffnessInput stiffness;
 };
 
 dynamics::ChainSimulationOptions run_options(const RunKeywords& k, double alpha, const PhysicalScales& s) {
@@ -31,8 +34,10 @@ dynamics::ChainSimulationOptions run_options(const RunKeywords& k, double alpha,
   r.damping = number_from_to("--damping", k.damping, 0.0, 1000.0, "0 to 1000 1/s");
   r.elements = integer_in("--elements", k.elements, 2, 2000);
   r.perturbation = number_from_to("--perturb", k.perturb, -0.5, 0.5, "-0.5 to 0.5 (a fraction of l)");
-  r.cable.density = number_from_to("--density", k.density, 1e-6, 1e6, "1e-6 to 1e6 kg/m");
-  r.cable.axial_stiffness = number_from_to("--ea", k.ea, 1e-3, 1e12, "1e-3 to 1e12 N");
+  // As the command line: the paper's chain unless given, only EA / (mu g l) enters the motion.
+  check_stiffness_keywords(k.stiffness);
+  r.cable.density = k.stiffness.density.value_or(chain::kPaperChain.density);
+  r.cable.axial_stiffness = k.stiffness.axial_newtons(r.cable.density, s, chain::kPaperChain.axial_stiffness);
   r.cable.length = s.length;
   r.cable.bending_stiffness = 0.0;
   r.cable.gravity = s.gravity;
@@ -79,10 +84,11 @@ py::object result_record(const dynamics::ChainSimulationOptions& run, const dyna
 
 py::object simulate(std::optional<double> alpha, long long mode, std::optional<double> omega, double time,
                     double length, double gravity, double damping, long long elements, double perturb,
-                    double density, double ea) {
+                    std::optional<double> density, std::optional<double> ea) {
   const PhysicalScales s = scales(length, gravity);
   const double a = rotation_alpha(alpha, omega, s);
-  const dynamics::ChainSimulationOptions run = run_options({mode, time, damping, elements, perturb, density, ea}, a, s);
+  const RunKeywords k{mode, time, damping, elements, perturb, {.ea = ea, .ei = {}, .density = density}};
+  const dynamics::ChainSimulationOptions run = run_options(k, a, s);
   dynamics::ChainSimulation r;
   {
     const py::gil_scoped_release released;
@@ -97,9 +103,9 @@ void bind_simulation(py::module_& m) {
   m.def("simulate", &simulate, py::arg("alpha") = py::none(), py::arg("mode") = 2, py::kw_only(),
         py::arg("omega") = py::none(), py::arg("time"), py::arg("length") = 1.0, py::arg("gravity") = 9.81,
         py::arg("damping") = chain::kPaperChain.damping, py::arg("elements") = 32, py::arg("perturb") = 0.0,
-        py::arg("density") = chain::kPaperChain.density, py::arg("ea") = chain::kPaperChain.axial_stiffness,
+        py::arg("density") = py::none(), py::arg("ea") = py::none(),
         R"(simulate(alpha=None, mode=2, *, omega=None, time, length=1.0, gravity=9.81, damping=10.0, elements=32,
-         perturb=0.0, density=0.0785, ea=1e5)
+         perturb=0.0, density=None, ea=None)
 
 The damped rotating-frame dynamics of the ANCF chain started at equilibrium form `mode`, as
 `helicoseir simulate` (paper Figs. 4 and 5), in SI units: the chain of length l (m) under gravity g (m/s^2)
@@ -107,8 +113,9 @@ turning at omega (rad/s), or at alpha = omega^2 l / g.
 
 time: simulated time in s, 0.01 to 1000 (required). mode: start form, 1 to 1000, needs alpha > alpha_n.
 damping: Rayleigh gamma in 1/s, 0 to 1000. elements: 2 to 2000. perturb: start displaced by perturb * l
-along the most unstable eigenvector, -0.5 to 0.5 (0: the shooting shape, the paper's start). density: mu in
-kg/m; ea: EA in N; EA / (mu g l) must lie in 10 to 1e9.
+along the most unstable eigenvector, -0.5 to 0.5 (0: the shooting shape, the paper's start). ea: EA/(mu g l),
+dimensionless, or EA in N with density (mu in kg/m, > 0); default the paper's steel chain (EA = 1e5 N,
+mu = 0.0785 kg/m); EA / (mu g l) must lie in 10 to 1e9.
 Returns a record with
   history: arrays t (s), energy (J), x_free, y_free (m), unstable_amplitude (per l), every 0.01 s;
   trajectory: t (s) and positions, an array (time, node, (x, y)) in m of the configurations kept (the

@@ -8,6 +8,7 @@
 #include "common/Errors.hpp"
 #include "common/Format.hpp"
 #include "common/Limits.hpp"
+#include "common/Stiffness.hpp"
 #include "python/Bindings.hpp"
 #include "python/Input.hpp"
 #include "report/GyroscopicReport.hpp"
@@ -22,8 +23,7 @@ using namespace pybind11::literals;
 // The keywords of the mesh and the chain, as the command line's options of the same names.
 struct ChainKeywords {
   std::optional<long long> elements;
-  double ea, ei;
-  std::optional<double> density;
+  StiffnessInput stiffness;  // ea, ei, density (common/Stiffness.hpp)
   std::optional<long long> eigenvalues;  // default: 6 in the plane, 12 in space
   double accuracy;
   bool pointwise_strain;
@@ -32,10 +32,9 @@ struct ChainKeywords {
 ancf::AnalysisOptions analysis_options(const ChainKeywords& k, double alpha, const PhysicalScales& s) {
   ancf::AnalysisOptions a;
   a.elements = k.elements ? integer_in("--elements", *k.elements, 1, kMaxElements) : report::default_elements(alpha);
-  // With a density, EA (N) and EI (N m^2) are SI and scaled by mu g l and mu g l^3.
-  const double force = k.density ? number_above("--density", *k.density, 0.0, "> 0") * s.gravity * s.length : 1.0;
-  a.axial_stiffness = number_above("--ea", k.ea, 0.0, "> 0") / force;
-  a.bending_stiffness = number_at_least("--ei", k.ei, 0.0, ">= 0") / (force * s.length * s.length);
+  check_stiffness_keywords(k.stiffness);
+  a.axial_stiffness = k.stiffness.axial_ratio(s, a.axial_stiffness);  // default: the analysis's 1e6
+  a.bending_stiffness = k.stiffness.bending_ratio(s);
   a.stability.eigenvalues = k.eigenvalues ? integer_in("--eigenvalues", *k.eigenvalues, 1, 50) : 6;
   a.shooting.accuracy = number_in("--accuracy", k.accuracy, 0.0, 1.0, "0 < accuracy <= 1");
   if (k.pointwise_strain) a.discretization.strain_degree = ancf::Discretization::kPointwiseStrain;
@@ -69,7 +68,7 @@ py::object planar_record(const ancf::EquilibriumStability& r, const report::Stab
   // The plane's K is symmetric: an unstable direction is a divergence, never a flutter.
   d["verdict"] = r.modal.unstable_count > 0 ? "divergence" : "stable";
   d["q"] = array(r.q);
-  d["si"] = from_json(report::point_json(r, settings)["si"]);
+  d["si"] = settings.si ? from_json(report::si_json(r, settings.scales)) : py::none();
   return record(d);
 }
 
@@ -124,18 +123,20 @@ py::object in_space(double alpha, int mode, report::GyroscopicReportSettings& se
 }
 
 py::object stability(std::optional<double> alpha, long long mode, std::optional<double> omega, double length,
-                     double gravity, long long space, double damping, std::optional<long long> elements, double ea,
-                     double ei, std::optional<double> density, std::optional<long long> eigenvalues, double accuracy,
+                     double gravity, long long space, double damping, std::optional<long long> elements,
+                     std::optional<double> ea, std::optional<double> ei, std::optional<double> density,
+                     std::optional<long long> eigenvalues, double accuracy,
                      bool pointwise_strain) {
   const PhysicalScales s = scales(length, gravity);
   const double a = rotation_alpha(alpha, omega, s);
   const int n = integer_in("--mode", mode, 0, kMaxMode);
   if (space != 2 && space != 3) throw InputError("space: " + std::to_string(space) + " is neither 2 (the plane) nor 3");
   number_from_to("--damping", damping, 0.0, 1000.0, "0 to 1000 (sqrt(g/l), or 1/s with --omega or --omega-max)");
-  const ChainKeywords k{elements, ea, ei, density, eigenvalues, accuracy, pointwise_strain};
+  const ChainKeywords k{elements, {.ea = ea, .ei = ei, .density = density}, eigenvalues, accuracy, pointwise_strain};
   if (space == 2) {
     if (damping != 0.0) throw InputError("--damping requires --3d");
-    const report::StabilityReportSettings settings{.scales = s, .analysis = analysis_options(k, a, s)};
+    const report::StabilityReportSettings settings{.scales = s, .analysis = analysis_options(k, a, s),
+                                                   .si = omega.has_value()};
     return in_plane(a, n, settings, pointwise_strain);
   }
   report::GyroscopicReportSettings settings{
@@ -148,11 +149,12 @@ py::object stability(std::optional<double> alpha, long long mode, std::optional<
 void bind_stability(py::module_& m) {
   m.def("stability", &stability, py::arg("alpha") = py::none(), py::arg("mode") = 1, py::kw_only(),
         py::arg("omega") = py::none(), py::arg("length") = 1.0, py::arg("gravity") = 9.81, py::arg("space") = 2,
-        py::arg("damping") = 0.0, py::arg("elements") = py::none(), py::arg("ea") = 1e6, py::arg("ei") = 0.0,
+        py::arg("damping") = 0.0, py::arg("elements") = py::none(), py::arg("ea") = py::none(),
+        py::arg("ei") = py::none(),
         py::arg("density") = py::none(), py::arg("eigenvalues") = py::none(), py::arg("accuracy") = 1e-8,
         py::arg("pointwise_strain") = false,
         R"(stability(alpha=None, mode=1, *, omega=None, length=1.0, gravity=9.81, space=2, damping=0.0,
-          elements=None, ea=1e6, ei=0.0, density=None, eigenvalues=None, accuracy=1e-8, pointwise_strain=False)
+          elements=None, ea=None, ei=None, density=None, eigenvalues=None, accuracy=1e-8, pointwise_strain=False)
 
 The stability of one relative equilibrium from the ANCF cable: the statics by Newton from the shooting
 shape, then in the plane (space=2, as `helicoseir stability --mode`) the lowest eigenvalues of
@@ -162,10 +164,10 @@ the rotation symmetry removed.
 alpha (0 < alpha <= 1e4) or omega (rad/s) with length (m) and gravity (m/s^2); mode: n >= 1, or 0 for the
 vertical state, at most 63. damping: gamma of D = gamma M relative to the rotating frame, space=3 only,
 0 to 1000, in sqrt(g/l), or in 1/s with omega. elements: 1 to 100000 (default 64,
-256 above alpha = 100). ea: EA/(mu g l) (default 1e6), ei: EI/(mu g l^3) (default 0); with density (kg/m)
-they are EA in N and EI in N m^2. eigenvalues: how many of the lowest are listed (1 to 50; default 6 in
-the plane, 12 and every unstable one in space). accuracy: of the shooting
-seed's y_free. pointwise_strain: the locking-prone plain Green strain, for comparison.
+256 above alpha = 100). ea: EA/(mu g l) (default 1e6), ei: EI/(mu g l^3) (default 0), dimensionless; with
+density (mu in kg/m) they are EA in N and EI in N m^2, converted with length and gravity. eigenvalues: how
+many of the lowest are listed (1 to 50; default 6 in the plane, 12 and every unstable one in space).
+accuracy: of the shooting seed's y_free. pointwise_strain: the locking-prone plain Green strain, for comparison.
 Returns a record: alpha, mode, elements, space, the statics (y_free, y_free_shooting, x_free, min_tension,
 max_tension_error, newton_iterations, warnings, q: the discrete equilibrium), eigenvalues, unstable_count and
 verdict ("stable", "divergence" or "flutter"). In the plane: eigenvalues real in g/l, ascending,

@@ -10,10 +10,10 @@ namespace helicoseir::report {
 void check_stiffness(const chain::ChainProperties& c) {
   const double ratio = c.axial_stiffness / (c.density * c.gravity * c.length);
   if (ratio >= kMinStiffnessRatio && ratio <= kMaxStiffnessRatio) return;
-  throw InputError("--ea " + format_number(c.axial_stiffness) + " N with --density " + format_number(c.density) +
-                   " kg/m, l = " + format_number(c.length) + " m and g = " + format_number(c.gravity) +
-                   " m/s^2 give EA / (mu g l) = " + format_number(ratio, 3) + "; valid: " + kStiffnessRatioRange +
-                   " (the paper's steel chain: 1.3e5)");
+  throw InputError("--ea: EA/(mu g l) = " + format_number(ratio, 3) + " (EA = " + format_number(c.axial_stiffness) +
+                   " N, mu = " + format_number(c.density) + " kg/m, l = " + format_number(c.length) + " m, g = " +
+                   format_number(c.gravity) + " m/s^2) is out of range; valid: EA/(mu g l) from " +
+                   kStiffnessRatioRange + " (the paper's steel chain: 1.3e5)");
 }
 
 void check_work(const dynamics::ChainSimulationOptions& r) {

@@ -315,7 +315,11 @@ nlohmann::ordered_json point_json(const ancf::EquilibriumStability& r, const Sta
   j["max_tension_error"] = round_significant(r.max_tension_error);
   j["newton_iterations"] = r.newton_iterations;
   j["warnings"] = r.warnings;
-  const PhysicalScales& s = settings.scales;
+  if (settings.si) j["si"] = si_json(r, settings.scales);
+  return j;
+}
+
+nlohmann::ordered_json si_json(const ancf::EquilibriumStability& r, const PhysicalScales& s) {
   nlohmann::ordered_json si;
   si["omega_rad_s"] = round_significant(s.omega_from_alpha(r.alpha));
   nlohmann::ordered_json lambda_si = nlohmann::ordered_json::array(), hz = nlohmann::ordered_json::array(),
@@ -328,8 +332,7 @@ nlohmann::ordered_json point_json(const ancf::EquilibriumStability& r, const Sta
   si["eigenvalues_per_s2"] = lambda_si;
   si["frequencies_hz"] = hz;
   si["divergence_rates_per_s"] = rates;
-  j["si"] = si;
-  return j;
+  return si;
 }
 
 std::string stability_csv(const std::vector<ancf::BranchStability>& branches, const StabilityReportSettings& settings) {

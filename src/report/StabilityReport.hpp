@@ -19,14 +19,17 @@ namespace helicoseir::report {
 struct StabilityReportSettings {
   PhysicalScales scales;
   ancf::AnalysisOptions analysis;
+  bool si = false;  // SI input (a rate in rad/s): one point's JSON adds "si"
 };
 
 // The elements of `stability` without --elements: 64, or 256 above alpha = 100, where high modes turn too
 // sharply for 64 elements (see README, statics).
 int default_elements(double alpha);
 
-// One equilibrium: eigenvalues in g/l, SI values under "si".
+// One equilibrium: eigenvalues in g/l; with SI input (settings.si) the SI values under "si".
 nlohmann::ordered_json point_json(const ancf::EquilibriumStability& point, const StabilityReportSettings& settings);
+// The SI values of one equilibrium for the scales: omega, eigenvalues in 1/s^2, frequencies, divergence rates.
+nlohmann::ordered_json si_json(const ancf::EquilibriumStability& point, const PhysicalScales& scales);
 
 // One row per sweep point, eigenvalue columns lambda_1 .. lambda_<eigenvalues>, the flags last.
 std::string stability_csv(const std::vector<ancf::BranchStability>& branches, const StabilityReportSettings& settings);

@@ -334,6 +334,12 @@ expect "diagram SI labels" cmp -s "$work/da/special_points.csv" "$work/dw/specia
 expect "diagram SI label shapes" cmp -s "$work/da/shapes.csv" "$work/dw/shapes.csv"
 check "stability SI stiffness" 0 '"axial_stiffness": 100000,' -- stability --mode 1 --alpha 5 --elements 16 --ea 1e6 --density 0.5 --gravity 10 --length 2 --json
 check "stability omega" 0 '"omega_rad_s": 12' -- stability --mode 2 --omega 12 --elements 16 --json
+expect "stability: si only with SI input" test "$("$bin" stability --mode 2 --alpha 14.7 --elements 16 --json | grep -c '"si"')" -eq 0
+# --ea/--ei: EA/(mu g l), EI/(mu g l^3), or N and N m^2 with --density: EA = 2e5 N, EI = 0.5 N m^2, mu = 0.5 kg/m,
+# l = 2 m, g = 10 m/s^2 are the ratios 2e4 and 0.0125 (exact in binary), so the outputs are byte-identical.
+expect "stability stiffness SI = dimensionless" test \
+  "$("$bin" stability --mode 2 --alpha 20 --elements 16 --ea 2e5 --ei 0.5 --density 0.5 --length 2 --gravity 10 --json)" = \
+  "$("$bin" stability --mode 2 --alpha 20 --elements 16 --ea 2e4 --ei 0.0125 --json)"
 
 # Byte-identical reruns and no temporaries left in output folders.
 "$bin" diagram --modes 1-2 --alpha-max 20 --at 10 --out "$work/d1" --quiet >/dev/null 2>&1

@@ -30,8 +30,8 @@ check "elements empty" 2 "--elements: '' is not an integer.*2 to 2000" -- "${sim
 check "elements 1e3" 2 "--elements: '1e3' is not an integer" -- "${sim[@]}" --time 1 --elements 1e3
 check "elements 1" 2 "--elements: 1 is out of range; valid: an integer from 2 to 2000" -- "${sim[@]}" --time 1 --elements 1
 check "mode 0" 2 "--mode: 0 is out of range" -- "${sim[@]}" --time 1 --mode 0
-check "density empty" 2 "--density: '' is not a number.*1e-6 to 1e6 kg/m" -- "${sim[@]}" --time 1 --density ''
-check "ea empty" 2 "--ea: '' is not a number.*1e-3 to 1e12 N" -- "${sim[@]}" --time 1 --ea ''
+check "density empty" 2 "--density: '' is not a number.*valid: > 0" -- "${sim[@]}" --time 1 --density ''
+check "ea empty" 2 "--ea: '' is not a number.*valid: > 0" -- "${sim[@]}" --time 1 --ea ''
 check "frame interval empty" 2 "--frame-interval: '' is not a number.*0.01 to 1000 s" -- "${sim[@]}" --time 1 --frame-interval ''
 check "frame interval 0" 2 "--frame-interval: 0 is out of range" -- "${sim[@]}" --time 1 --frame-interval 0
 expect "nothing written on bad input" test ! -e "$work/sim/summary.json"
@@ -40,9 +40,12 @@ expect "nothing written on bad input" test ! -e "$work/sim/summary.json"
 check "frame interval 1e300" 2 "--frame-interval: 1e300 is out of range; valid: 0.01 to 1000 s" -- "${sim[@]}" --time 1 --frame-interval 1e300
 check "time 1e8" 2 "--time: 1e8 is out of range; valid: 0.01 to 1000 s" -- "${sim[@]}" --time 1e8
 check "time 1e309" 2 "--time: 1e309 is out of range" -- "${sim[@]}" --time 1e309
-check "density 1e-12" 2 "--density: 1e-12 is out of range; valid: 1e-6 to 1e6 kg/m" -- "${sim[@]}" --time 1 --density 1e-12
-check "stiffness ratio too high" 2 "--ea 100000 N with --density 1e-06 kg/m.*EA / \(mu g l\) = 1.02e\+10; valid: 10 to 1e9" -- "${sim[@]}" --time 1 --density 1e-6
-check "stiffness ratio too low" 2 "EA / \(mu g l\) = 1.3; valid: 10 to 1e9" -- "${sim[@]}" --time 1 --density 7850
+check "density 0" 2 "--density: 0 is out of range; valid: > 0" -- "${sim[@]}" --time 1 --density 0
+# --ea means one thing in every command: EA/(mu g l), or EA in N with --density (the paper's 1e5 N by default).
+check "stiffness ratio too high" 2 "--ea: EA/\(mu g l\) = 1.02e\+10 \(EA = 100000 N, mu = 1e-06 kg/m.*valid: EA/\(mu g l\) from 10 to 1e9" -- "${sim[@]}" --time 1 --density 1e-6
+check "stiffness ratio too low" 2 "--ea: EA/\(mu g l\) = 1.3 .*valid: EA/\(mu g l\) from 10 to 1e9" -- "${sim[@]}" --time 1 --density 7850
+check "dimensionless ea too low" 2 "--ea: EA/\(mu g l\) = 5 .*valid: EA/\(mu g l\) from 10 to 1e9" -- "${sim[@]}" --time 1 --ea 5
+check "si ea too low" 2 "--ea: EA/\(mu g l\) = 5 \(EA = 7.848 N, mu = 0.16 kg/m" -- "${sim[@]}" --time 1 --ea 7.848 --density 0.16
 check "work too large" 2 "--time 1000 s with --elements 2000 needs at least 50000 steps.*valid: steps x elements <= 5e\+06" -- "${sim[@]}" --time 1000 --elements 2000
 expect "nothing written on refused work" test ! -e "$work/sim/summary.json"
 # Item 12: a NaN in Newton.
@@ -52,7 +55,7 @@ check "time below the minimum" 2 "--time: 0.001 is out of range" -- "${sim[@]}" 
 # The ranges are stated in --help, with units.
 check "help time" 0 "0.01 to 1000 \(required\)" -- simulate --help
 check "help damping" 0 "gamma in 1/s, 0 to 1000" -- simulate --help
-check "help stiffness" 0 "EA / \(mu g l\) must lie in 10 to 1e9" -- simulate --help
+check "help stiffness" 0 "EA/\(mu g l\) must lie in 10 to 1e9" -- simulate --help
 
 # The shortest run and a frame interval beyond the run: one frame, exit 0.
 check "time 0.01" 0 '"time_s": 0.01' -- "${sim[@]}" --time 0.01
@@ -74,7 +77,7 @@ expect "100 s: history every 0.01 s" test "$(wc -l <"$work/long/history.csv")" -
 
 # A run that needs far smaller steps than estimated (a 1e-8 m chain: time unit 3e-5 s) stops at the hard
 # cap with exit 3 and says why, instead of running for hours.
-check "step cap" 3 "hard cap of 12000 steps.*time unit sqrt\(l/g\) = 3.19e-05" -- simulate --alpha 14.7 --mode 2 --no-gif --no-figures --quiet --out "$work/cap" --time 0.1 --length 1e-8 --ea 1e-3 --elements 8
+check "step cap" 3 "hard cap of 12000 steps.*time unit sqrt\(l/g\) = 3.19e-05" -- simulate --alpha 14.7 --mode 2 --no-gif --no-figures --quiet --out "$work/cap" --time 0.1 --length 1e-8 --ea 1e-3 --density 0.0785 --elements 8
 
 # In space (issue 13): the direction options mean one thing, the timings stay out of summary.json.
 check "out-of-plane without 3d" 2 "--out-of-plane is a direction in space: add --3d" -- "${sim[@]}" --time 1 --out-of-plane --perturb 1e-4

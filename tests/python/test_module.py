@@ -102,7 +102,7 @@ def test_planar_stability_agrees_with_the_command_line(cli, alpha, mode):
     assert r.inertia_unstable_count == j["inertia_unstable_count"]
     for name in ("y_free", "y_free_shooting", "x_free", "min_tension", "max_tension_error"):
         assert printed(getattr(r, name)) == j[name], name
-    assert r.si == j["si"]
+    assert r.si is None and "si" not in j  # si only with SI input (omega)
     assert r.verdict == ("divergence" if j["unstable_count"] > 0 else "stable")
     # the eigenvectors are those of the eigenvalues: M-orthonormal columns, one per eigenvalue
     assert r.eigenvectors.shape == (r.q.shape[0], len(r.eigenvalues))
@@ -113,6 +113,22 @@ def test_planar_stability_si_input(cli):
     j = cli.json("stability", "--omega", 12, "--mode", 2, "--elements", 24)
     assert [printed(v) for v in r.eigenvalues] == j["eigenvalues"]
     assert r.si == j["si"] and printed(r.alpha) == j["alpha"] == printed(144 / 9.81)
+
+
+def test_stiffness_is_one_chain_dimensionless_or_si(cli):
+    # EA = 2e5 N, EI = 0.5 N m^2 of mu = 0.5 kg/m on l = 2 m, g = 10 m/s^2: EA/(mu g l) = 2e4, EI/(mu g l^3) = 0.0125
+    si = helicoseir.stability(alpha=20.0, mode=2, elements=24, ea=2e5, ei=0.5, density=0.5, length=2.0, gravity=10.0)
+    ratio = helicoseir.stability(alpha=20.0, mode=2, elements=24, ea=2e4, ei=0.0125)
+    np.testing.assert_allclose(si.eigenvalues, ratio.eigenvalues, rtol=1e-9, atol=1e-9)
+    j = cli.json("stability", "--alpha", 20, "--mode", 2, "--elements", 24, "--ea", 2e4, "--ei", 0.0125)
+    assert [printed(v) for v in ratio.eigenvalues] == j["eigenvalues"]
+    # simulate: the paper's chain (EA = 1e5 N, mu = 0.0785 kg/m) by default, given in SI or as the ratio
+    paper = helicoseir.simulate(omega=12.0, mode=2, time=0.1, elements=8)
+    given = helicoseir.simulate(omega=12.0, mode=2, time=0.1, elements=8, ea=1e5, density=0.0785)
+    ratio = helicoseir.simulate(omega=12.0, mode=2, time=0.1, elements=8, ea=1e5 / (0.0785 * 9.81))
+    assert paper.summary["ea_N"] == given.summary["ea_N"] == 1e5
+    assert np.array_equal(paper.history.y_free, given.history.y_free)
+    np.testing.assert_allclose(ratio.history.y_free, paper.history.y_free, rtol=1e-7, atol=1e-10)
 
 
 @pytest.mark.parametrize("keywords,args", [

@@ -100,9 +100,17 @@ TEST(StabilityReport, ListsTheFailedPoints) {
   EXPECT_EQ(failure_summary(mode2_branch(), "out"), "");
 }
 
+TEST(PointJson, SiValuesOnlyWithSiInput) {
+  StabilityReportSettings s = two_eigenvalues();
+  EXPECT_FALSE(point_json(point(2, 10.0, {-1.0, 2.0}), s).contains("si"));
+  s.si = true;
+  EXPECT_TRUE(point_json(point(2, 10.0, {-1.0, 2.0}), s).contains("si"));
+}
+
 TEST(PointJson, SiValuesFollowTheScales) {
   StabilityReportSettings s = two_eigenvalues();
   s.scales = {.length = 2.0, .gravity = 9.81};
+  s.si = true;
   const auto j = point_json(point(2, 10.0, {-1.0, 2.0}), s);
   EXPECT_DOUBLE_EQ(j["si"]["omega_rad_s"].get<double>(), s.scales.omega_from_alpha(10.0));
   EXPECT_EQ(j["si"]["divergence_rates_per_s"].size(), 1u);
