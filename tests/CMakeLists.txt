@@ -7,7 +7,7 @@ function(helicoseir_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(stage common chain linear shooting continuation lumped ancf gyroscopic dynamics compare output report cli bench python)
+foreach(stage common chain linear shooting continuation lumped ancf gyroscopic dynamics compare output report cli bench python docs)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)
     add_subdirectory(${stage})
   endif()
