@@ -1,9 +1,7 @@
 #include "dynamics/Simulation.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <functional>
 #include <limits>
 #include <sstream>
 
@@ -13,17 +11,12 @@
 #include "common/Errors.hpp"
 #include "common/Format.hpp"
 #include "dynamics/RotatingChain.hpp"
+#include "dynamics/RunRecording.hpp"
 #include "shooting/ShootingSolver.hpp"
 
 namespace helicoseir::dynamics {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 // Most unstable (lowest) eigenpair of K v = lambda M v at q, the vector scaled to max |y| = 1 with a
 // non-negative free-end y so that the sign of a perturbation means the same thing on every mesh.
@@ -197,19 +190,12 @@ template Vector discrete_equilibrium(const ancf::CableModel<3>&, int, const shoo
 
 ChainSimulation simulate_chain(const ChainSimulationOptions& o, const ProgressCallback& progress) {
   validate(o);
-  const Clock::time_point setup_start = Clock::now();
+  const recording::Clock::time_point setup_start = recording::Clock::now();
   ChainSimulation result;
-  result.model = std::make_shared<const SimulatedModel>(o.cable, o.elements);
+  const Vector plain_start = recording::prepare(o, result);
   const SimulatedModel& model = *result.model;
   const RotatingChain<SimulatedModel> system(model, o.damping);
   const double l = o.cable.length;
-
-  result.start_mode = o.mode;
-  StartForms forms = start_forms(model, o);
-  const Vector& plain_start = forms.shooting;
-  result.start_equilibrium = std::move(forms.equilibrium);
-  result.y_free_start_equilibrium = forms.y_free_equilibrium;
-  result.y_free_mode1 = forms.y_free_mode1;
 
   const UnstableDirection direction = lowest_mode(model, result.start_equilibrium);
   result.lowest_eigenvalue = direction.lambda;
@@ -222,23 +208,13 @@ ChainSimulation simulate_chain(const ChainSimulationOptions& o, const ProgressCa
                                           : plain_start;
   GeneralizedAlpha stepper(system, o.stepper);
   State state = stepper.initial_state(0.0, q0, Vector::Zero(model.dof()));
-  result.setup_seconds = seconds_since(setup_start);
 
-  const WorkEstimate work = estimate_work(o);
-  result.configuration_stride = work.configuration_stride;
-  result.samples.reserve(work.samples);
-  result.configurations.reserve(work.configurations);
-  const SparseMatrix& mass = model.mass();
-  const Vector projector = (direction.scale / l) * (mass * direction.m_normalized);
-  UniformSampler sampler(0.0, o.sample_interval, [&](const State& s) {
-    if (result.samples.size() % work.configuration_stride == 0) result.configurations.push_back({s.t, s.q});
+  const Vector projector = (direction.scale / l) * (model.mass() * direction.m_normalized);
+  const auto make_sample = [&](const State& s) {
     const SimulatedModel::Point end = model.free_end_position(s.q);
-    result.samples.push_back(
-        {s.t, total_energy(system, s), end[0], end[1], projector.dot(s.q - result.start_equilibrium)});
-  });
-  const Clock::time_point integration_start = Clock::now();
-  result.stats = integrate_run(stepper, state, o, work, std::ref(sampler), progress);
-  result.wall_seconds = seconds_since(integration_start);
+    return ChainSample{s.t, total_energy(system, s), end[0], end[1], projector.dot(s.q - result.start_equilibrium)};
+  };
+  recording::integrate_into(result, stepper, state, o, setup_start, make_sample, progress);
 
   result.final_mode = shape_mode(model, state.q);
   result.y_free_final = free_end_radius(model, state.q);

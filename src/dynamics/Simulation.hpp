@@ -77,26 +77,33 @@ struct ChainConfiguration {
   Vector q;
 };
 
-struct ChainSimulation {
-  std::vector<ChainSample> samples;                // every sample time
+// What every run records, in the plane (ChainSimulation) and in space (SpatialSimulation).
+template <class Model, class Sample>
+struct SimulationRecord {
+  using ModelType = Model;
+  std::vector<Sample> samples;                     // every sample time
   std::vector<ChainConfiguration> configurations;  // every configuration_stride-th sample time
   std::size_t configuration_stride = 1;
   IntegrationStats stats;
+  // Timings differ between identical runs: reports keep them apart from the results (timing.json).
   double wall_seconds = 0.0;        // time integration only
-  double setup_seconds = 0.0;       // shooting, statics and eigen-solve
+  double setup_seconds = 0.0;       // shooting, statics and the linear analysis of the start form
   int start_mode = 0;
   int final_mode = 0;
   double y_free_start_equilibrium = 0.0;  // discrete start form
   double y_free_final = 0.0;
   double y_free_mode1 = 0.0;        // |free-end radius| of the discrete first form
+  Vector start_equilibrium;
+  // The discretization the run integrated, so that reports draw its configurations without rebuilding it.
+  std::shared_ptr<const Model> model;
+};
+
+struct ChainSimulation : SimulationRecord<SimulatedModel, ChainSample> {
   double lowest_eigenvalue = 0.0;   // at the discrete start form, 1/time^2
   int unstable_directions = 0;
   double growth_rate_predicted = 0.0;  // NaN when the start form is stable
   double growth_rate_measured = 0.0;   // NaN when the amplitude never traverses the fit window
-  Vector start_equilibrium;
   Vector unstable_mode;             // max |y| = 1, free end y >= 0
-  // The discretization the run integrated, so that reports draw its configurations without rebuilding it.
-  std::shared_ptr<const SimulatedModel> model;
 };
 
 // The paper's experiment for form `mode` (2 or 3): its chain turning at its omega (chain/PaperCases.hpp),

@@ -1,26 +1,19 @@
 #include "dynamics/SpatialSimulation.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <functional>
 #include <limits>
 
 #include "ancf/ModalStability.hpp"
 #include "ancf/StaticSolver.hpp"
 #include "common/Errors.hpp"
 #include "dynamics/RotatingChain.hpp"
+#include "dynamics/RunRecording.hpp"
 #include "gyroscopic/GyroscopicSpectrum.hpp"
 
 namespace helicoseir::dynamics {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 double total_mass(const SpatialModel& model) { return model.chain().density * model.chain().length; }
 
@@ -182,19 +175,14 @@ double fit_envelope_growth_rate(const std::vector<double>& t, const std::vector<
 SpatialSimulation simulate_in_space(const SpatialSimulationOptions& options, const ProgressCallback& progress) {
   validate_space(options);
   const ChainSimulationOptions& o = options.run;
-  const Clock::time_point setup_start = Clock::now();
+  const recording::Clock::time_point setup_start = recording::Clock::now();
   SpatialSimulation result;
-  result.model = std::make_shared<const SpatialModel>(o.cable, o.elements);
+  const Vector plain_start = recording::prepare(o, result);
   const SpatialModel& model = *result.model;
   const RotatingChain<SpatialModel> system(model, o.damping);
   const double l = o.cable.length;
+  const Vector& q_eq = result.start_equilibrium;
 
-  result.start_mode = o.mode;
-  StartForms forms = start_forms(model, o);
-  const Vector& plain_start = forms.shooting;
-  const Vector& q_eq = result.start_equilibrium = std::move(forms.equilibrium);
-  result.y_free_start_equilibrium = forms.y_free_equilibrium;
-  result.y_free_mode1 = forms.y_free_mode1;
   const Linearization linear = linearize(model, q_eq, o.damping, options.start == SpatialStart::Eigenvector);
   result.prediction = linear.prediction;
   result.growth_rate_predicted = result.prediction.growth_rate > 0.0 ? result.prediction.growth_rate
@@ -212,21 +200,13 @@ SpatialSimulation simulate_in_space(const SpatialSimulationOptions& options, con
   State state = stepper.initial_state(0.0, q0, Vector::Zero(model.dof()));
   const double e0 = total_energy(system, state);
   result.perturbation_energy = e0 - model.potential_energy(q_eq);
-  result.setup_seconds = seconds_since(setup_start);
 
-  const WorkEstimate work = estimate_work(o);
-  result.configuration_stride = work.configuration_stride;
-  result.samples.reserve(work.samples);
-  result.configurations.reserve(work.configurations);
-  UniformSampler sampler(0.0, o.sample_interval, [&](const State& s) {
-    if (result.samples.size() % work.configuration_stride == 0) result.configurations.push_back({s.t, s.q});
+  const auto make_sample = [&](const State& s) {
     const SpatialModel::Point end = model.free_end_position(s.q);
-    result.samples.push_back({s.t, total_energy(system, s), end[0], end[1], end[2], orbit_distance(model, s.q, q_eq) / l});
-  });
-  const Clock::time_point integration_start = Clock::now();
-  const long fixed_steps = midpoint ? midpoint_steps(options) : 0;
-  result.stats = integrate_run(stepper, state, o, work, std::ref(sampler), progress, fixed_steps);
-  result.wall_seconds = seconds_since(integration_start);
+    return SpatialSample{s.t, total_energy(system, s), end[0], end[1], end[2], orbit_distance(model, s.q, q_eq) / l};
+  };
+  recording::integrate_into(result, stepper, state, o, setup_start, make_sample, progress,
+                            midpoint ? midpoint_steps(options) : 0);
 
   const Vector aligned = free_end_aligned(model, state.q);
   result.final_mode = shape_mode(model, aligned);

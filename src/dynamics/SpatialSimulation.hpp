@@ -81,19 +81,10 @@ struct SpatialPrediction {
   int negative_stiffness = 0;     // in and out of plane, the symmetry excluded
 };
 
-struct SpatialSimulation {
-  std::vector<SpatialSample> samples;              // every sample time
-  std::vector<ChainConfiguration> configurations;  // every configuration_stride-th sample time
-  std::size_t configuration_stride = 1;
-  IntegrationStats stats;
-  double wall_seconds = 0.0;   // time integration only
-  double setup_seconds = 0.0;  // shooting, statics and spectra
+// y_free_final is the free end's distance from the axis at the end, final_mode counted in the plane through
+// the axis and the free end.
+struct SpatialSimulation : SimulationRecord<SpatialModel, SpatialSample> {
   Scheme scheme = Scheme::Midpoint;  // the scheme used
-  int start_mode = 0;
-  int final_mode = 0;                // counted in the plane through the axis and the free end
-  double y_free_start_equilibrium = 0.0;
-  double y_free_final = 0.0;         // free-end distance from the axis at the end
-  double y_free_mode1 = 0.0;         // |free-end radius| of the discrete first form
   double max_out_of_plane = 0.0;     // largest |z| of the free end over the samples
   double initial_distance = 0.0;     // distance of the start from the equilibrium orbit, / l
   double max_distance = 0.0;         // largest distance over the samples, / l
@@ -103,8 +94,6 @@ struct SpatialSimulation {
   double growth_rate_predicted = 0.0;  // prediction.growth_rate, NaN when the start form is stable
   double growth_rate_measured = 0.0;   // NaN when the distance never traverses the fit window
   double fit_lower = 0.0, fit_upper = 0.0;  // the fit window of the distance, / l
-  Vector start_equilibrium;
-  std::shared_ptr<const SpatialModel> model;
 };
 
 // InputError naming the first option out of range (those of the planar run, and a zero EPS for a displaced

@@ -74,7 +74,8 @@ py::object result_record(const dynamics::ChainSimulationOptions& run, const dyna
       py::dict("t"_a = column(r.configurations, [](const Configuration& c) { return c.t; }),
                "positions"_a = node_positions(r)));
   return record(py::dict("history"_a = history, "trajectory"_a = trajectory,
-                         "summary"_a = from_json(report::simulation_summary(run, r))));
+                         "summary"_a = from_json(report::simulation_summary(run, r)),
+                         "timing"_a = from_json(report::timing_summary(run.duration, r.wall_seconds, r.setup_seconds))));
 }
 
 py::object simulate(std::optional<double> alpha, long long mode, std::optional<double> omega, double time,
@@ -113,7 +114,8 @@ Returns a record with
   history: arrays t (s), energy (J), x_free, y_free (m), unstable_amplitude (per l), every 0.01 s;
   trajectory: t (s) and positions, an array (time, node, (x, y)) in m of the configurations kept (the
     same ones as trajectory.csv);
-  summary: dict, the command's summary.json.
+  summary: dict, the command's summary.json;
+  timing: dict, its timing.json (wall_seconds, setup_seconds, real_time_factor: they differ between runs).
 Releases the GIL; Ctrl-C raises KeyboardInterrupt. Raises InputError, or ConvergenceError (statics, step cap).)");
 }
 

@@ -318,10 +318,6 @@ nlohmann::ordered_json simulation_summary(const dynamics::ChainSimulationOptions
   j["growth_rate_predicted"] = number_or_null(r.growth_rate_predicted);
   j["growth_rate_measured"] = number_or_null(r.growth_rate_measured);
   add_stats(j, r.stats);
-  // Timings differ between runs; they are the only fields that are not reproducible byte for byte.
-  j["wall_seconds"] = round_significant(r.wall_seconds, 3);
-  j["setup_seconds"] = round_significant(r.setup_seconds, 3);
-  j["real_time_factor"] = round_significant(run.duration / r.wall_seconds, 3);
   return j;
 }
 
@@ -367,6 +363,7 @@ SimulationFiles write_simulation_outputs(const std::filesystem::path& dir, const
     return t;
   };
   write_file_atomically(dir / "summary.json", dump(files.summary));
+  write_file_atomically(dir / "timing.json", dump(timing_summary(run.duration, r.wall_seconds, r.setup_seconds)));
   const Thinned trajectory =
       thinned("trajectory.csv", run.sample_interval, dynamics::estimate_work(run).max_configurations);
   write_file_atomically(dir / "trajectory.csv", centerline_csv(r, trajectory.every));

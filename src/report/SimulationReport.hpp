@@ -22,6 +22,7 @@ struct SimulationReportSettings {
 // The paper's case `c` (its chain at rest in form c.mode, damped by the paper's gamma) over `duration` s.
 dynamics::ChainSimulationOptions paper_simulation(const chain::PaperCase& c, double duration);
 
+// The results of a planar run (summary.json), no timings: identical runs write identical bytes.
 nlohmann::ordered_json simulation_summary(const dynamics::ChainSimulationOptions& run,
                                           const dynamics::ChainSimulation& result);
 
@@ -56,7 +57,8 @@ struct SimulationFiles {
   nlohmann::ordered_json summary;  // as written to summary.json
   std::vector<std::string> notes;  // of the files thinned beyond what was asked for
 };
-// Writes summary.json, trajectory.csv, frames.*, history.* and (with settings.gif) animation.gif into `dir`.
+// Writes summary.json, timing.json, trajectory.csv, frames.*, history.* and (with settings.gif) animation.gif into
+// `dir`.
 SimulationFiles write_simulation_outputs(const std::filesystem::path& dir, const dynamics::ChainSimulationOptions& run,
                                          const dynamics::ChainSimulation& result,
                                          const SimulationReportSettings& settings);

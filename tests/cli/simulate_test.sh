@@ -63,6 +63,11 @@ expect "trajectory every 0.01 s" test "$(frames_in "$work/one/trajectory.csv")" 
 # The default run keeps every sample (the paper's files are unchanged by the bounds).
 check "default 3 s" 0 '"steps": 484' -- "${sim[@]}" --time 3
 expect "3 s: 301 trajectory frames" test "$(frames_in "$work/sim/trajectory.csv")" -eq 301
+# The timings are apart (timing.json), so two identical runs write the same summary.json byte for byte.
+expect "planar: timing.json apart" grep -q '"real_time_factor"' "$work/sim/timing.json"
+expect "planar: no timing in summary.json" test "$(grep -c 'seconds\|real_time' "$work/sim/summary.json")" -eq 0
+check "default 3 s again" 0 '"steps": 484' -- simulate --omega 12 --mode 2 --no-gif --no-figures --quiet --out "$work/sim_again" --time 3
+expect "planar: identical runs, identical summary.json" cmp -s "$work/sim/summary.json" "$work/sim_again/summary.json"
 
 # --time 100 wrote a 68 MB trajectory.csv: now at most 1515 positions of 32 elements, below 12 MB, with a
 # note; the history keeps every 0.01 s.
@@ -85,6 +90,8 @@ check "out-of-plane without perturb" 2 "--out-of-plane needs --perturb EPS with 
 check "3d undamped run" 0 '"scheme": "midpoint"' -- simulate --omega 12 --mode 2 --no-gif --no-figures --quiet --out "$work/space" --time 1 --elements 8 --3d --damping 0 --perturb 1e-4 --out-of-plane
 expect "3d: timing.json apart" grep -q '"real_time_factor"' "$work/space/timing.json"
 expect "3d: no timing in summary.json" test "$(grep -c seconds "$work/space/summary.json")" -eq 0
+check "3d undamped run again" 0 '"scheme": "midpoint"' -- simulate --omega 12 --mode 2 --no-gif --no-figures --quiet --out "$work/space_again" --time 1 --elements 8 --3d --damping 0 --perturb 1e-4 --out-of-plane
+expect "3d: identical runs, identical summary.json" cmp -s "$work/space/summary.json" "$work/space_again/summary.json"
 expect "3d: history has z" grep -q '^t_s,x_free_m,y_free_m,z_free_m,radius_free_m,energy_J,distance$' "$work/space/history.csv"
 check "3d eigenvector start" 0 '"start": "eigenvector 1"' -- simulate --omega 12 --mode 2 --no-gif --no-figures --quiet --out "$work/space1" --time 0.5 --elements 8 --3d --damping 0 --perturb 1e-4
 expect "3d: trajectory has z" grep -q '^t_s,p_m,x_m,y_m,z_m$' "$work/space/trajectory.csv"

@@ -230,9 +230,10 @@ def test_simulate_agrees_with_the_command_line(cli, tmp_path):
                        (h.unstable_amplitude, "unstable_amplitude")):
         assert [printed(v) for v in ours] == [float(row[name]) for row in history], name
     summary = json.loads((tmp_path / "summary.json").read_text())
-    clock = ("wall_seconds", "setup_seconds", "real_time_factor")  # times of the run, not results
-    assert {k: v for k, v in r.summary.items() if k not in clock} == {k: v for k, v in summary.items() if k not in clock}
-    assert set(clock) <= set(r.summary)
+    assert r.summary == summary  # no timings in the results: they are in timing.json
+    clock = {"wall_seconds", "setup_seconds", "real_time_factor"}
+    assert set(r.timing) == set(json.loads((tmp_path / "timing.json").read_text())) == clock
+    assert not clock & set(summary)
     # trajectory.csv draws each configuration with points between the nodes: the nodes are among them
     trajectory = read_csv(tmp_path / "trajectory.csv")
     per_configuration = len(trajectory) // len(r.trajectory.t)

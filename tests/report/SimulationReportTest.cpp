@@ -23,7 +23,6 @@ dynamics::ChainSimulation run_of(std::size_t samples, std::size_t stride) {
   }
   r.y_free_mode1 = 0.5;
   r.y_free_final = -0.5;
-  r.wall_seconds = 2.0;
   return r;
 }
 
@@ -61,6 +60,14 @@ TEST(SimulationSummary, DescribesTheRunAsItWasAsked) {
   EXPECT_DOUBLE_EQ(j["time_s"].get<double>(), 3.0);
   EXPECT_DOUBLE_EQ(j["omega_rad_s"].get<double>(), 12.0);
   EXPECT_DOUBLE_EQ(j["y_free_relative_difference"].get<double>(), 0.0);
+  for (const char* timing : {"wall_seconds", "setup_seconds", "real_time_factor"}) EXPECT_FALSE(j.contains(timing)) << timing;
+}
+
+// The timings go to timing.json: 3 s simulated in 2 s of integration.
+TEST(TimingSummary, RealTimeFactorOfTheIntegration) {
+  const auto j = timing_summary(3.0, 2.0, 0.25);
+  EXPECT_DOUBLE_EQ(j["wall_seconds"].get<double>(), 2.0);
+  EXPECT_DOUBLE_EQ(j["setup_seconds"].get<double>(), 0.25);
   EXPECT_DOUBLE_EQ(j["real_time_factor"].get<double>(), 1.5);
 }
 
