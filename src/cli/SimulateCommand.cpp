@@ -154,7 +154,7 @@ void register_simulate(CLI::App& app, Action& action) {
                 "the chain in space: Coriolis forces, centrifugal load normal to the axis, the gyroscopic "
                 "spectrum's prediction; a start displaced from the discrete equilibrium (--perturb) with a damping below "
                 "sqrt(g/l) (3.1 1/s for l = 1 m) by the midpoint rule at a fixed step (no numerical dissipation), "
-                "every other run by generalized-alpha; adds top_view.png and timing.json");
+                "every other run by generalized-alpha; adds top_view.png");
   cmd->add_flag("--out-of-plane", o->out_of_plane,
                 "with --3d and --perturb EPS: displace along the lowest out-of-plane stiffness mode instead of an "
                 "eigenvector");
