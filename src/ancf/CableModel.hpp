@@ -37,6 +37,7 @@ class CableModel {
   using Point = Eigen::Matrix<double, Dim, 1>;
 
   static constexpr int kDimension = Dim;
+  static constexpr const char* kName = "ANCF cable";     // in messages: "the statics of the ANCF cable"
   static constexpr int kNodeCoordinates = 2 * Dim;           // r and r'
   static constexpr int kElementCoordinates = 4 * Dim;        // two nodes
 

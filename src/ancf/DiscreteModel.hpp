@@ -22,6 +22,7 @@ concept DiscreteChainModel = requires(const M& model, const Eigen::VectorXd& q, 
                                       const shooting::Equilibrium& e, const chain::ChainProperties& chain,
                                       double x) {
   { M::kDimension } -> std::convertible_to<int>;  // 2: the rotating plane, 3: space
+  { M::kName } -> std::convertible_to<const char*>;  // the discretization, for messages ("ANCF cable")
   typename M::Point;
   typename M::Slopes;                              // how a continuum curve's slopes are sampled
   { model.dof() } -> std::convertible_to<int>;

@@ -89,13 +89,13 @@ void check_modal(EquilibriumStability& out) {
 // A discrete equilibrium of mode n has n - 1 sign changes of y at the nodes and an amplitude near the one
 // expected on the discrete branch; Newton started near a branch point can instead fall onto the vertical
 // state (or another branch), whose count must never be reported for the mode.
-void check_on_branch(const EquilibriumStability& out, double expected_y_free) {
+void check_on_branch(const EquilibriumStability& out, double expected_y_free, const char* model_name) {
   const bool right_nodes = out.interior_sign_changes == out.mode - 1;
   const bool right_amplitude = std::abs(out.y_free) >= 0.25 * std::abs(expected_y_free);
   if (right_nodes && right_amplitude) return;
   std::ostringstream msg;
   msg.precision(4);
-  msg << "the ANCF statics at alpha = " << out.alpha << " left the mode-" << out.mode << " branch: ";
+  msg << "the statics of the " << model_name << " at alpha = " << out.alpha << " left the mode-" << out.mode << " branch: ";
   if (!right_amplitude) {
     msg << "free-end radius " << out.y_free << " where about " << expected_y_free
         << " is expected on the discrete branch (it fell onto the vertical state)";
@@ -126,7 +126,7 @@ EquilibriumStability analyze(const Model& model, const Eigen::VectorXd& start,
   out.x_free = end[0];
   out.y_free = end[1];
   out.interior_sign_changes = nodal_sign_changes(model, out.q);
-  if (mode > 0) check_on_branch(out, expected_y_free);
+  if (mode > 0) check_on_branch(out, expected_y_free, Model::kName);
 
   const auto eigen_start = Clock::now();
   const double omega2 = model.chain().omega * model.chain().omega;
@@ -241,7 +241,7 @@ Eigen::VectorXd onset_start(const Model& model, const shooting::Equilibrium& e,
   }
   std::ostringstream msg;
   msg.precision(6);
-  msg << "the ANCF statics found no point of the discrete mode-" << e.mode << " branch at alpha = " << alpha
+  msg << "the statics of the " << Model::kName << " found no point of the discrete mode-" << e.mode << " branch at alpha = " << alpha
       << " (its branch point alpha^h = " << discrete << "): the amplitude-constrained Newton did not converge";
   throw ConvergenceError(msg.str());
 }
@@ -280,11 +280,11 @@ std::string statics_advice(const shooting::Equilibrium& e, int elements) {
          " rad per element); this point is beyond what the statics solver reaches.";
 }
 
-void warn_if_onset_shifted(EquilibriumStability& out, double discrete_branch_point) {
+void warn_if_onset_shifted(EquilibriumStability& out, double discrete_branch_point, const char* model_name) {
   if (std::abs(out.y_free - out.y_free_shooting) <= 1e-3 * std::abs(out.y_free_shooting)) return;
   out.warnings.push_back("near the branch point: the discrete branch starts at alpha^h = " +
-                         format_number(discrete_branch_point, 12) + " (mesh and extensibility), so the ANCF " +
-                         "free-end radius differs from the continuum's by " +
+                         format_number(discrete_branch_point, 12) + " (mesh and extensibility), so the " + model_name +
+                         "'s free-end radius differs from the continuum's by " +
                          format_number(out.y_free / out.y_free_shooting - 1.0, 3) + " (relative)");
 }
 
@@ -355,7 +355,7 @@ EquilibriumStability analyze_equilibrium(const Model& model, const shooting::Equ
   if (onset.near) {
     EquilibriumStability out = analyze(model, onset_start(model, e, options, onset.branch_point, expected), e.shape,
                                        e.mode, e.y_free, options, expected);
-    warn_if_onset_shifted(out, onset.branch_point);
+    warn_if_onset_shifted(out, onset.branch_point, Model::kName);
     return out;
   }
   try {

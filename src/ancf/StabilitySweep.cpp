@@ -8,6 +8,7 @@
 
 #include "common/Errors.hpp"
 #include "common/Limits.hpp"
+#include "lumped/LumpedChainModel.hpp"
 #include "shooting/ContinuumReference.hpp"
 
 namespace helicoseir::ancf {
@@ -93,17 +94,16 @@ EquilibriumStability analyze_predicted(const Model& model, const shooting::Equil
   return analyze_equilibrium(model, e, options);
 }
 
-template <int Dim>
-void sweep_branch(BranchStability& branch, const SweepOptions& options,
+template <DiscreteChainModel Model>
+void sweep_branch(const Model& reference, BranchStability& branch, const SweepOptions& options,
                   const std::function<void(const std::string&)>& progress) {
   const shooting::ShootingSolver solver(options.analysis.shooting);
-  const CableModel<Dim> reference = make_model<Dim>(branch.alpha_start, options.analysis);
   shooting::Equilibrium previous;
   bool has_previous = false;
   CorrectionPredictor predictor;
   for (int i = 1; i <= options.points; ++i) {
     const double alpha = alpha_at(branch, options.alpha_max, i, options.points);
-    const CableModel<Dim> model = model_at(reference, alpha);
+    const Model model = model_at(reference, alpha);
     if (progress) {
       std::ostringstream msg;
       msg << "stability: mode " << branch.mode << ", alpha " << alpha << " (" << i << "/" << options.points << ")";
@@ -154,13 +154,20 @@ template <int Dim>
 std::vector<BranchStability> sweep_stability(const SweepOptions& options,
                                              const std::function<void(const std::string&)>& progress) {
   options.validate();
+  return sweep_stability(make_model<Dim>(0.0, options.analysis), options, progress);
+}
+
+template <DiscreteChainModel Model>
+std::vector<BranchStability> sweep_stability(const Model& model, const SweepOptions& options,
+                                             const std::function<void(const std::string&)>& progress) {
+  options.validate();
   const shooting::ContinuumReference continuum;
   std::vector<BranchStability> branches;
   for (int mode : options.modes) {
     BranchStability branch;
     branch.mode = mode;
     branch.alpha_start = mode == 0 ? 0.0 : continuum.critical_alpha(mode);
-    if (mode == 0 || continuum.mode_exists(mode, options.alpha_max)) sweep_branch<Dim>(branch, options, progress);
+    if (mode == 0 || continuum.mode_exists(mode, options.alpha_max)) sweep_branch(model, branch, options, progress);
     branches.push_back(std::move(branch));
   }
   return branches;
@@ -168,10 +175,16 @@ std::vector<BranchStability> sweep_stability(const SweepOptions& options,
 
 template <int Dim>
 EquilibriumStability analyze_mode(double alpha, int mode, const AnalysisOptions& options) {
-  if (mode == 0) return analyze_vertical<Dim>(alpha, options);
+  return analyze_mode(make_model<Dim>(alpha, options), alpha, mode, options);
+}
+
+template <DiscreteChainModel Model>
+EquilibriumStability analyze_mode(const Model& reference, double alpha, int mode, const AnalysisOptions& options) {
+  const Model model = model_at(reference, alpha);
+  if (mode == 0) return analyze_vertical(model, options);
   const shooting::Equilibrium e = shooting::ShootingSolver(options.shooting).solve(alpha, mode);
   try {
-    return analyze_equilibrium<Dim>(e, options);
+    return analyze_equilibrium(model, e, options);
   } catch (const DiscreteModeAbsent&) {
     throw;
   } catch (const ConvergenceError& direct) {
@@ -180,7 +193,7 @@ EquilibriumStability analyze_mode(double alpha, int mode, const AnalysisOptions&
     along.alpha_max = alpha;
     along.points = kContinuationPoints;
     along.analysis = options;
-    const BranchStability branch = sweep_stability<Dim>(along).front();
+    const BranchStability branch = sweep_stability(reference, along).front();
     // The last sweep point is at alpha exactly; its model's alpha is omega^2 with omega = sqrt(alpha).
     if (!branch.points.empty() && std::abs(branch.points.back().alpha - alpha) <= 1e-14 * alpha) {
       return branch.points.back();
@@ -198,5 +211,16 @@ template std::vector<BranchStability> sweep_stability<3>(const SweepOptions&,
                                                         const std::function<void(const std::string&)>&);
 template EquilibriumStability analyze_mode<2>(double, int, const AnalysisOptions&);
 template EquilibriumStability analyze_mode<3>(double, int, const AnalysisOptions&);
+
+// Every discretization's (the ANCF cable's and the lumped chain's, a second one for cross-checks).
+#define HELICOSEIR_SWEEPS(MODEL)                                                                                  \
+  template std::vector<BranchStability> sweep_stability(const MODEL&, const SweepOptions&,                      \
+                                                        const std::function<void(const std::string&)>&);       \
+  template EquilibriumStability analyze_mode(const MODEL&, double, int, const AnalysisOptions&);
+HELICOSEIR_SWEEPS(CableModel<2>)
+HELICOSEIR_SWEEPS(CableModel<3>)
+HELICOSEIR_SWEEPS(lumped::LumpedChainModel<2>)
+HELICOSEIR_SWEEPS(lumped::LumpedChainModel<3>)
+#undef HELICOSEIR_SWEEPS
 
 }  // namespace helicoseir::ancf

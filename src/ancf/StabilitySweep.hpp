@@ -44,6 +44,11 @@ struct BranchStability {
 template <int Dim = 2>
 std::vector<BranchStability> sweep_stability(const SweepOptions& options,
                                              const std::function<void(const std::string&)>& progress = {});
+// The same on another discretization (e.g. lumped::LumpedChainModel): each point on model_at(model, alpha),
+// `model` at any alpha; options.analysis.elements is ignored (the model's own count holds).
+template <DiscreteChainModel Model>
+std::vector<BranchStability> sweep_stability(const Model& model, const SweepOptions& options,
+                                             const std::function<void(const std::string&)>& progress = {});
 
 // One point of a branch (mode 0: the vertical state). Where the statics do not converge from the point's
 // own start (high modes at high alpha turn sharply within an element), the point is reached by a sweep
@@ -51,5 +56,8 @@ std::vector<BranchStability> sweep_stability(const SweepOptions& options,
 // ConvergenceError with both diagnoses when that fails too.
 template <int Dim = 2>
 EquilibriumStability analyze_mode(double alpha, int mode, const AnalysisOptions& options);
+// The same on model_at(model, alpha) (`model` at any alpha).
+template <DiscreteChainModel Model>
+EquilibriumStability analyze_mode(const Model& model, double alpha, int mode, const AnalysisOptions& options);
 
 }  // namespace helicoseir::ancf

@@ -176,7 +176,7 @@ StaticSolution solve_static(const Model& model, const Eigen::VectorXd& start,
   const NewtonOutcome o = continue_in_ea(model, start, options, solution, failed_ea);
   if (o.converged()) return solution;
   std::ostringstream msg;
-  msg << "static equilibrium of the ANCF cable (" << model.elements() << " elements, EA = "
+  msg << "static equilibrium of the " << Model::kName << " (" << model.elements() << " elements, EA = "
       << model.chain().axial_stiffness << ") did not converge: directly " << describe(direct.failure)
       << " (relative residual " << direct.residual << " after " << direct.iterations
       << " Newton iterations); the EA continuation then failed at EA = " << failed_ea << " (after "

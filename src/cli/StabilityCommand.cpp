@@ -15,8 +15,10 @@
 #include "common/Errors.hpp"
 #include "common/Format.hpp"
 #include "common/Limits.hpp"
+#include "common/OptionText.hpp"
 #include "common/Progress.hpp"
 #include "gyroscopic/GyroscopicSweep.hpp"
+#include "lumped/ModelKind.hpp"
 #include "report/GyroscopicReport.hpp"
 #include "report/GyroscopicSweepReport.hpp"
 #include "report/Json.hpp"
@@ -39,6 +41,7 @@ struct StabilityOptions {
   std::optional<double> density;     // mu in kg/m: makes --ea and --ei SI
   std::optional<int> eigenvalues;    // listed: default 6 in the plane, 12 in space
   bool three_d = false;              // the chain in space: the gyroscopic spectrum of the planar equilibrium
+  std::string model = "ancf";        // --3d: the discretization, ancf or lumped (--elements: its beads)
   double damping = 0.0;              // --3d: gamma of D = gamma M, in sqrt(g/l), or 1/s with --omega
   std::string eigenvectors;          // --3d: the listed eigenvectors' shapes as CSV into this file
   int threads = 0;                   // --3d sweep: branches computed at once (0: every core)
@@ -56,12 +59,19 @@ void exclude_each_other(const std::vector<CLI::Option*>& one, const std::vector<
   }
 }
 
+lumped::ModelKind model_kind(const StabilityOptions& o) { return lumped::parse_model_kind(o.model); }
+
+// The default --elements: the planar rule (report::default_elements), or the lumped chain's beads.
+int default_mesh(const StabilityOptions& o, double largest_alpha) {
+  return model_kind(o) == lumped::ModelKind::Lumped ? report::kDefaultBeads : report::default_elements(largest_alpha);
+}
+
 ancf::AnalysisOptions analysis_options(const StabilityOptions& o) {
   ancf::AnalysisOptions a;
   const double largest_alpha = o.mode      ? o.input.resolved_alpha()
                                : o.omega_max ? o.input.alpha_from_si("--omega-max", *o.omega_max)
                                              : o.alpha_max;
-  a.elements = o.elements ? *o.elements : report::default_elements(largest_alpha);
+  a.elements = o.elements ? *o.elements : default_mesh(o, largest_alpha);
   const double force = o.density ? *o.density * o.input.scales.gravity * o.input.scales.length : 1.0;
   a.axial_stiffness = o.ea / force;
   a.bending_stiffness = o.ei / (force * o.input.scales.length * o.input.scales.length);
@@ -69,15 +79,17 @@ ancf::AnalysisOptions analysis_options(const StabilityOptions& o) {
   a.shooting.accuracy = o.accuracy;
   if (o.pointwise_strain) a.discretization.strain_degree = ancf::Discretization::kPointwiseStrain;
   a.validate();
+  report::require_model_options(model_kind(o), a);
   return a;
 }
 
-// Locking of the default element is a numerical failure; with --pointwise-strain it is what was asked for.
+// Locking of the default element (or spurious tension on too few beads) is a numerical failure; with
+// --pointwise-strain it is what was asked for.
 void refuse_locking(const StabilityOptions& o, const ancf::EquilibriumStability& r) {
   if (o.pointwise_strain || !r.locking_suspected) return;
-  throw ConvergenceError("the ANCF equilibrium at alpha = " + format_number(r.alpha, 6) + ", mode " +
-                         std::to_string(r.mode) + " with " + std::to_string(r.elements) +
-                         " elements is not trustworthy: " + r.warnings.front());
+  throw ConvergenceError("the equilibrium at alpha = " + format_number(r.alpha, 6) + ", mode " +
+                         std::to_string(r.mode) + " on " + report::mesh_text(model_kind(o), r.elements) +
+                         " is not trustworthy: " + r.warnings.front());
 }
 
 void print_warnings(const std::vector<std::string>& warnings) {
@@ -96,8 +108,8 @@ gyroscopic::GyroscopicOptions spectrum_options(const StabilityOptions& o) {
 }
 
 int run_point_in_space(const StabilityOptions& o) {
-  report::GyroscopicReportSettings settings{.scales = o.input.scales, .si = si_input(o),
-                                            .analysis = analysis_options(o), .gyroscopic = spectrum_options(o)};
+  report::GyroscopicReportSettings settings{.scales = o.input.scales, .si = si_input(o), .analysis = analysis_options(o),
+                                            .model = model_kind(o), .gyroscopic = spectrum_options(o)};
   settings.gyroscopic.eigenvectors = !o.eigenvectors.empty();
   if (!o.eigenvectors.empty()) ensure_writable_file(o.eigenvectors);
   const gyroscopic::GyroscopicState p = report::analyze_gyroscopic_point(o.input.resolved_alpha(), *o.mode, settings);
@@ -136,6 +148,7 @@ int run_sweep_in_space(const StabilityOptions& o) {
   sweep.modes = sweep_modes(o);
   sweep.alpha_max = sweep_alpha_max(o);
   sweep.threads = o.threads;
+  sweep.model = model_kind(o);
   sweep.analysis = analysis_options(o);
   sweep.spectrum = spectrum_options(o);
   sweep.validate();
@@ -208,7 +221,9 @@ void register_stability(CLI::App& app, Action& action) {
   auto* points = cmd->add_option("--points", o->points, "sweep: points per branch, 1 to 10000 (default 50)")
                      ->transform(integer_in(1, 10000));
   cmd->add_option("--elements", o->elements, "ANCF elements, 1 to " + std::to_string(kMaxElements) +
-                                                  " (default 64; 256 above alpha = 100, where high modes turn sharply)")
+                                                  " (default 64; 256 above alpha = 100, where high modes turn sharply); "
+                                                  "with --model lumped the beads (default " +
+                                                  std::to_string(report::kDefaultBeads) + ")")
       ->transform(integer_in(1, kMaxElements));
   cmd->add_option("--ea", o->ea, "axial stiffness EA/(mu g l), default 1e6; EA in N with --density")->transform(kPositive);
   cmd->add_option("--accuracy", o->accuracy,
@@ -228,7 +243,22 @@ void register_stability(CLI::App& app, Action& action) {
   cmd->add_option("--damping", o->damping,
                   "--3d: damping gamma of D = gamma M relative to the rotating frame, 0 to 1000, in sqrt(g/l) "
                   "(in 1/s with --omega or --omega-max); default 0")
-      ->transform(number_from_to(0.0, 1000.0, "0 to 1000 (sqrt(g/l), or 1/s with --omega or --omega-max)"))
+      ->transform(number_from_to(0.0, kMaxDamping, kDampingRangeText))
+      ->needs(three_d);
+  cmd->add_option("--model", o->model,
+                  "--3d: the discretization, ancf (the ANCF cable, default) or lumped (a bead-spring chain, an "
+                  "independent cross-check; --elements counts its beads, default " +
+                      std::to_string(report::kDefaultBeads) + ", converged to 1e-2 in the window edges)")
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            try {
+              lumped::parse_model_kind(text);
+              return {};
+            } catch (const InputError& e) {
+              return e.what();
+            }
+          },
+          "ancf|lumped"))
       ->needs(three_d);
   points->excludes(three_d);  // the sweep in space samples by its own step and refines
   auto* threads = cmd->add_option("--threads", o->threads,

@@ -16,6 +16,10 @@ inline std::string out_of_range_text(std::string_view text, std::string_view ran
   return std::string(text) + " is out of range; valid: " + std::string(range_text);
 }
 
+// --damping of `stability --3d` and the Python module's damping: gamma of D = gamma M, from 0 to kMaxDamping.
+inline constexpr double kMaxDamping = 1000.0;
+inline constexpr const char* kDampingRangeText = "0 to 1000 (sqrt(g/l), or 1/s with --omega or --omega-max)";
+
 // "an integer from <low> to <high>".
 inline std::string integer_range_text(long long low, long long high) {
   return "an integer from " + std::to_string(low) + " to " + std::to_string(high);

@@ -6,6 +6,7 @@
 
 #include "ancf/CableModel.hpp"
 #include "common/Errors.hpp"
+#include "common/Format.hpp"
 #include "gyroscopic/QuadraticEigen.hpp"
 #include "gyroscopic/ReducedSystem.hpp"
 #include "lumped/LumpedChainModel.hpp"
@@ -123,7 +124,7 @@ GyroscopicSpectrum spectrum_of(const Linearization& linearization, const Gyrosco
 
 void GyroscopicOptions::validate() const {
   if (!std::isfinite(damping) || damping < 0.0) {
-    throw InputError("damping = " + std::to_string(damping) + " is out of range: use a finite gamma >= 0");
+    throw InputError("damping = " + format_number(damping) + " is out of range: use a finite gamma >= 0");
   }
   if (basis_modes < 1 || eigenvalues < 1) {
     throw InputError("basis_modes and eigenvalues must be at least 1 (got " + std::to_string(basis_modes) + " and " +
@@ -141,7 +142,7 @@ GyroscopicSpectrum gyroscopic_spectrum(const Model& model, const Eigen::VectorXd
   }
   if (out_of_plane_extent(q) > kPlanarTolerance) {
     return failed(Failure::NotPlanar, "the state leaves the plane z = 0 (largest |z| / |q| = " +
-                                          std::to_string(out_of_plane_extent(q)) + ")");
+                                          format_number(out_of_plane_extent(q), 3) + ")");
   }
   Linearization linearization{model.tangent_stiffness(q), model.mass(), model.gyroscopic_matrix(),
                               model.rotation_generator(q), model.chain().omega};

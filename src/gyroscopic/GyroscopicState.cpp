@@ -2,6 +2,8 @@
 
 #include "ancf/StabilitySweep.hpp"
 #include "common/Errors.hpp"
+#include "common/Format.hpp"
+#include "gyroscopic/ModelFamily.hpp"
 #include "shooting/ContinuumReference.hpp"
 
 namespace helicoseir::gyroscopic {
@@ -11,6 +13,28 @@ namespace {
 GyroscopicState& failed(GyroscopicState& state, StateFailure why, std::string detail) {
   state.failure = why;
   state.detail = std::move(detail);
+  return state;
+}
+
+// The statics on the family's planar model, then the spectrum on its model in space.
+template <class Family>
+GyroscopicState& analyze_on(GyroscopicState& state, const ancf::AnalysisOptions& analysis,
+                            const GyroscopicOptions& options) {
+  const double alpha = state.alpha;
+  try {
+    const auto planar = make_family_model<typename Family::Planar>(alpha, analysis);
+    state.planar = ancf::analyze_mode(planar, alpha, state.mode, analysis);
+  } catch (const ancf::DiscreteModeAbsent& e) {
+    return failed(state, StateFailure::ModeAbsent, e.what());
+  } catch (const ConvergenceError& e) {
+    return failed(state, StateFailure::Statics, e.what());
+  }
+  state.q = embedded_in_space(state.planar.q);
+  const auto model = make_family_model<typename Family::Spatial>(alpha, analysis);
+  state.spectrum = gyroscopic_spectrum(model, state.q, options);
+  if (!state.spectrum.converged()) return failed(state, StateFailure::Spectrum, state.spectrum.detail);
+  state.status = Status::Converged;
+  state.warnings = mesh_warnings(state.mode, alpha, state.spectrum, state.planar);
   return state;
 }
 
@@ -38,33 +62,23 @@ Eigen::VectorXd embedded_in_space(const Eigen::VectorXd& planar) {
 }
 
 GyroscopicState analyze_state(const ancf::AnalysisOptions& analysis, double alpha, int mode,
-                              const GyroscopicOptions& options) {
+                              const GyroscopicOptions& options, lumped::ModelKind model) {
   analysis.validate();
   options.validate();
-  if (!(alpha > 0.0)) throw InputError("alpha = " + std::to_string(alpha) + " is out of range: use alpha > 0");
+  if (!(alpha > 0.0)) throw InputError("alpha = " + format_number(alpha) + " is out of range: use alpha > 0");
   if (mode < 0) throw InputError("mode = " + std::to_string(mode) + " is out of range: use 0 (vertical) or n >= 1");
   GyroscopicState state;
   state.alpha = alpha;
   state.mode = mode;
   state.elements = analysis.elements;
+  state.model = model;
   if (mode > 0 && !shooting::ContinuumReference().mode_exists(mode, alpha)) {
     return failed(state, StateFailure::ModeAbsent,
-                  "mode " + std::to_string(mode) + " does not exist at alpha = " + std::to_string(alpha));
+                  "mode " + std::to_string(mode) + " does not exist at alpha = " + format_number(alpha));
   }
-  try {
-    state.planar = ancf::analyze_mode<2>(alpha, mode, analysis);
-  } catch (const ancf::DiscreteModeAbsent& e) {
-    return failed(state, StateFailure::ModeAbsent, e.what());
-  } catch (const ConvergenceError& e) {
-    return failed(state, StateFailure::Statics, e.what());
-  }
-  state.q = embedded_in_space(state.planar.q);
-  const ancf::CableModel<3> model = ancf::make_model<3>(alpha, analysis);
-  state.spectrum = gyroscopic_spectrum(model, state.q, options);
-  if (!state.spectrum.converged()) return failed(state, StateFailure::Spectrum, state.spectrum.detail);
-  state.status = Status::Converged;
-  state.warnings = mesh_warnings(mode, alpha, state.spectrum, state.planar);
-  return state;
+  return with_model_family(model, [&](auto family) -> GyroscopicState {
+    return analyze_on<decltype(family)>(state, analysis, options);
+  });
 }
 
 }  // namespace helicoseir::gyroscopic

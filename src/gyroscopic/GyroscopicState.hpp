@@ -2,9 +2,10 @@
 // One state of the chain in space, from alpha and a mode to its gyroscopic verdict: the one entry point the
 // command line, the Python module and the sweep share.
 //
-// The relative equilibria are planar, so the statics are the planar ones (ancf::analyze_mode<2>, with its
-// start near the branch point and its continuation along the branch where a direct start fails); the
-// planar equilibrium is then embedded at z = 0 in CableModel<3>, whose K, M and G give the spectrum.
+// The relative equilibria are planar, so the statics are the planar ones (ancf::analyze_mode on the plane's
+// model, with its start near the branch point and its continuation along the branch where a direct start
+// fails); the planar equilibrium is then embedded at z = 0 in the model in space, whose K, M and G give the
+// spectrum. Either discretization (ModelFamily.hpp): the ANCF cable or the lumped chain.
 #include <string>
 #include <vector>
 
@@ -12,6 +13,7 @@
 
 #include "ancf/EquilibriumStability.hpp"
 #include "gyroscopic/GyroscopicSpectrum.hpp"
+#include "lumped/ModelKind.hpp"
 
 namespace helicoseir::gyroscopic {
 
@@ -39,7 +41,8 @@ struct GyroscopicState {
   std::string detail;                  // for people: the failed solver's message
   double alpha = 0.0;
   int mode = 0;                        // 0: the vertical state
-  int elements = 0;
+  int elements = 0;                    // of the ANCF cable, or the lumped chain's beads
+  lumped::ModelKind model = lumped::ModelKind::Ancf;
   ancf::EquilibriumStability planar;   // the planar statics and their spectrum (y_free, warnings, q in 2D)
   Eigen::VectorXd q;                   // the planar equilibrium in CableModel<3>'s coordinates (z = 0)
   GyroscopicSpectrum spectrum;
@@ -55,10 +58,11 @@ int continuum_negative_count(int mode, double alpha);
 std::vector<StateWarning> mesh_warnings(int mode, double alpha, const GyroscopicSpectrum& spectrum,
                                         const ancf::EquilibriumStability& planar);
 
-// The state of `mode` at alpha on the mesh of `analysis` (elements, stiffnesses, statics options) with the
-// spectrum of `options`. Failures are in the result; throws InputError for invalid options or alpha <= 0.
+// The state of `mode` at alpha on the mesh of `analysis` (elements, stiffnesses, statics options) of the
+// discretization `model` with the spectrum of `options`. Failures are in the result; throws InputError for
+// invalid options or alpha <= 0.
 GyroscopicState analyze_state(const ancf::AnalysisOptions& analysis, double alpha, int mode,
-                              const GyroscopicOptions& options);
+                              const GyroscopicOptions& options, lumped::ModelKind model = lumped::ModelKind::Ancf);
 
 // A planar model's coordinates, in (x, y) pairs, as those of the same chain in space, in (x, y, z)
 // triples, with z = 0.

@@ -14,6 +14,7 @@
 #include "ancf/StabilitySweep.hpp"
 #include "common/Errors.hpp"
 #include "common/Limits.hpp"
+#include "gyroscopic/ModelFamily.hpp"
 #include "shooting/ContinuumReference.hpp"
 #include "shooting/ShootingSolver.hpp"
 
@@ -78,7 +79,12 @@ struct Entry {
 // steps bring the vertex within the edge tolerance).
 constexpr int kMaximizationSteps = 6;
 
+// One branch on the discretization `Family` (ModelFamily.hpp).
+template <class Family>
 class BranchSweep {
+  using Planar = typename Family::Planar;
+  using Spatial = typename Family::Spatial;
+
  public:
   BranchSweep(int mode, const GyroscopicSweepOptions& options)
       : mode_(mode), options_(options), solver_(options.analysis.shooting) {
@@ -107,19 +113,19 @@ class BranchSweep {
     planar.alpha_max = options_.alpha_max;
     planar.points = std::clamp(static_cast<int>(std::ceil((options_.alpha_max - branch_.alpha_start) / options_.step)), 1, 10000);
     planar.analysis = options_.analysis;
-    const ancf::BranchStability sweep = ancf::sweep_stability<2>(planar).front();
+    const ancf::BranchStability sweep = ancf::sweep_stability(planar_at(branch_.alpha_start), planar).front();
     for (const ancf::SweepFailure& f : sweep.failures) {
       branch_.failures.push_back({f.alpha, f.kind == ancf::SweepFailure::Kind::ModeAbsent ? StateFailure::ModeAbsent : StateFailure::Statics, f.reason});
     }
     for (const ancf::EquilibriumStability& p : sweep.points) add_planar(p);
   }
 
-  ancf::CableModel<3> spatial_at(double alpha) {
-    if (!spatial_) spatial_ = std::make_unique<ancf::CableModel<3>>(ancf::make_model<3>(alpha, options_.analysis));
+  Spatial spatial_at(double alpha) {
+    if (!spatial_) spatial_ = std::make_unique<Spatial>(make_family_model<Spatial>(alpha, options_.analysis));
     return ancf::model_at(*spatial_, alpha);
   }
-  ancf::CableModel<2> planar_at(double alpha) {
-    if (!planar_) planar_ = std::make_unique<ancf::CableModel<2>>(ancf::make_model<2>(alpha, options_.analysis));
+  Planar planar_at(double alpha) {
+    if (!planar_) planar_ = std::make_unique<Planar>(make_family_model<Planar>(alpha, options_.analysis));
     return ancf::model_at(*planar_, alpha);
   }
 
@@ -147,7 +153,7 @@ class BranchSweep {
       nearest = std::prev(after);
     }
     try {
-      const ancf::CableModel<2> model = planar_at(alpha);
+      const Planar model = planar_at(alpha);
       if (mode_ == 0) return add_planar(ancf::analyze_vertical(model, options_.analysis));
       const shooting::Equilibrium e = solver_.solve(alpha, mode_);
       try {
@@ -155,7 +161,7 @@ class BranchSweep {
       } catch (const ancf::DiscreteModeAbsent&) {
         throw;
       } catch (const ConvergenceError&) {
-        return add_planar(ancf::analyze_mode<2>(alpha, mode_, options_.analysis));
+        return add_planar(ancf::analyze_mode(model, alpha, mode_, options_.analysis));
       }
     } catch (const ancf::DiscreteModeAbsent& absent) {
       branch_.failures.push_back({alpha, StateFailure::ModeAbsent, absent.what()});
@@ -290,8 +296,8 @@ class BranchSweep {
   int mode_;
   const GyroscopicSweepOptions& options_;
   shooting::ShootingSolver solver_;
-  std::unique_ptr<ancf::CableModel<2>> planar_;
-  std::unique_ptr<ancf::CableModel<3>> spatial_;
+  std::unique_ptr<Planar> planar_;
+  std::unique_ptr<Spatial> spatial_;
   std::map<double, Entry> entries_;
   GyroscopicBranch branch_;
 };
@@ -339,7 +345,9 @@ GyroscopicSweep gyroscopic_sweep(const GyroscopicSweepOptions& options) {
   const auto work = [&] {
     for (std::size_t k = next++; k < options.modes.size(); k = next++) {
       try {
-        out.branches[k] = BranchSweep(options.modes[k], options).run();
+        out.branches[k] = with_model_family(options.model, [&](auto family) {
+          return BranchSweep<decltype(family)>(options.modes[k], options).run();
+        });
       } catch (...) {
         errors[k] = std::current_exception();
       }

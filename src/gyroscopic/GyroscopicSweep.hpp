@@ -33,6 +33,7 @@ struct GyroscopicSweepOptions {
   double narrowest_window = 0.01;         // refine until windows this wide cannot hide between samples
   double edge_tolerance = 1e-4;           // each edge bracketed to this width (the midpoint reported)
   int threads = 0;                        // 0: std::thread::hardware_concurrency()
+  lumped::ModelKind model = lumped::ModelKind::Ancf;  // the discretization (analysis.elements: its beads)
   ancf::AnalysisOptions analysis;
   GyroscopicOptions spectrum;             // eigenvectors are not kept in the samples
 

@@ -34,6 +34,7 @@ class LumpedChainModel {
   using Point = Eigen::Matrix<double, Dim, 1>;
 
   static constexpr int kDimension = Dim;
+  static constexpr const char* kName = "bead-spring chain";  // in messages, as ancf::CableModel's
   // Beads have no slopes: the model interface's two ways of sampling a curve's slopes start alike here.
   enum class Slopes { Unit, Arc };
 

@@ -17,7 +17,7 @@ ModelKind parse_model_kind(std::string_view text) {
   for (const auto& [kind, name] : kNames) {
     if (text == name) return kind;
   }
-  throw InputError("model = '" + std::string(text) + "' is not a model: use ancf (the ANCF cable) or lumped " +
+  throw InputError("'" + std::string(text) + "' is not a model; valid: ancf (the ANCF cable) or lumped " +
                    "(the bead-spring chain)");
 }
 

@@ -9,7 +9,8 @@ namespace helicoseir::lumped {
 
 enum class ModelKind { Ancf, Lumped };
 
-// "ancf" or "lumped"; anything else is an InputError naming the value and the choices.
+// "ancf" or "lumped"; anything else is an InputError naming the value and the choices (the caller puts the
+// option's name in front).
 ModelKind parse_model_kind(std::string_view text);
 // The name parse_model_kind reads.
 const char* model_kind_name(ModelKind kind);

@@ -8,6 +8,8 @@
 #include "common/Errors.hpp"
 #include "common/Format.hpp"
 #include "common/Limits.hpp"
+#include "common/OptionText.hpp"
+#include "lumped/ModelKind.hpp"
 #include "python/Bindings.hpp"
 #include "python/Input.hpp"
 #include "report/GyroscopicReport.hpp"
@@ -27,11 +29,13 @@ struct ChainKeywords {
   std::optional<long long> eigenvalues;  // default: 6 in the plane, 12 in space
   double accuracy;
   bool pointwise_strain;
+  lumped::ModelKind model = lumped::ModelKind::Ancf;  // space=3 only
 };
 
 ancf::AnalysisOptions analysis_options(const ChainKeywords& k, double alpha, const PhysicalScales& s) {
   ancf::AnalysisOptions a;
-  a.elements = k.elements ? integer_in("--elements", *k.elements, 1, kMaxElements) : report::default_elements(alpha);
+  const int default_mesh = k.model == lumped::ModelKind::Lumped ? report::kDefaultBeads : report::default_elements(alpha);
+  a.elements = k.elements ? integer_in("--elements", *k.elements, 1, kMaxElements) : default_mesh;
   // With a density, EA (N) and EI (N m^2) are SI and scaled by mu g l and mu g l^3.
   const double force = k.density ? number_above("--density", *k.density, 0.0, "> 0") * s.gravity * s.length : 1.0;
   a.axial_stiffness = number_above("--ea", k.ea, 0.0, "> 0") / force;
@@ -40,15 +44,17 @@ ancf::AnalysisOptions analysis_options(const ChainKeywords& k, double alpha, con
   a.shooting.accuracy = number_in("--accuracy", k.accuracy, 0.0, 1.0, "0 < accuracy <= 1");
   if (k.pointwise_strain) a.discretization.strain_degree = ancf::Discretization::kPointwiseStrain;
   a.validate();
+  report::require_model_options(k.model, a);
   return a;
 }
 
 // Locking of the default element is a numerical failure; with pointwise_strain it is what was asked for.
-void refuse_locking(const ancf::EquilibriumStability& r, bool pointwise_strain) {
+void refuse_locking(const ancf::EquilibriumStability& r, bool pointwise_strain,
+                    lumped::ModelKind model = lumped::ModelKind::Ancf) {
   if (pointwise_strain || !r.locking_suspected) return;
-  throw ConvergenceError("the ANCF equilibrium at alpha = " + format_number(r.alpha, 6) + ", mode " +
-                         std::to_string(r.mode) + " with " + std::to_string(r.elements) +
-                         " elements is not trustworthy: " + r.warnings.front());
+  throw ConvergenceError("the equilibrium at alpha = " + format_number(r.alpha, 6) + ", mode " +
+                         std::to_string(r.mode) + " on " + report::mesh_text(model, r.elements) +
+                         " is not trustworthy: " + r.warnings.front());
 }
 
 // What both spaces report of the planar statics.
@@ -77,6 +83,7 @@ py::object spatial_record(const gyroscopic::GyroscopicState& p, const report::Gy
   const gyroscopic::GyroscopicSpectrum& g = p.spectrum;
   py::dict d = statics_fields(p.planar);
   d["space"] = 3;
+  d["model"] = lumped::model_kind_name(p.model);
   d["eigenvalues"] = py::array_t<std::complex<double>>(static_cast<py::ssize_t>(g.eigenvalues.size()), g.eigenvalues.data());
   d["eigenvectors"] = matrix(g.eigenvectors);
   d["krein"] = g.krein;
@@ -119,27 +126,38 @@ py::object in_space(double alpha, int mode, report::GyroscopicReportSettings& se
     const py::gil_scoped_release released;
     p = report::analyze_gyroscopic_point(alpha, mode, settings);  // failures thrown as stability --3d's
   }
-  refuse_locking(p.planar, pointwise_strain);
+  refuse_locking(p.planar, pointwise_strain, settings.model);
   return spatial_record(p, settings);
+}
+
+// The model keyword as the command line's --model reads it (ancf when not given).
+lumped::ModelKind model_keyword(const std::optional<std::string>& model) {
+  if (!model) return lumped::ModelKind::Ancf;
+  try {
+    return lumped::parse_model_kind(*model);
+  } catch (const InputError& e) {
+    throw InputError(std::string("--model: ") + e.what());
+  }
 }
 
 py::object stability(std::optional<double> alpha, long long mode, std::optional<double> omega, double length,
                      double gravity, long long space, double damping, std::optional<long long> elements, double ea,
                      double ei, std::optional<double> density, std::optional<long long> eigenvalues, double accuracy,
-                     bool pointwise_strain) {
+                     bool pointwise_strain, std::optional<std::string> model) {
   const PhysicalScales s = scales(length, gravity);
   const double a = rotation_alpha(alpha, omega, s);
   const int n = integer_in("--mode", mode, 0, kMaxMode);
   if (space != 2 && space != 3) throw InputError("space: " + std::to_string(space) + " is neither 2 (the plane) nor 3");
-  number_from_to("--damping", damping, 0.0, 1000.0, "0 to 1000 (sqrt(g/l), or 1/s with --omega or --omega-max)");
-  const ChainKeywords k{elements, ea, ei, density, eigenvalues, accuracy, pointwise_strain};
+  number_from_to("--damping", damping, 0.0, kMaxDamping, kDampingRangeText);
+  const ChainKeywords k{elements, ea, ei, density, eigenvalues, accuracy, pointwise_strain, model_keyword(model)};
   if (space == 2) {
     if (damping != 0.0) throw InputError("--damping requires --3d");
+    if (model) throw InputError("--model requires --3d");
     const report::StabilityReportSettings settings{.scales = s, .analysis = analysis_options(k, a, s)};
     return in_plane(a, n, settings, pointwise_strain);
   }
-  report::GyroscopicReportSettings settings{
-      .scales = s, .si = omega.has_value(), .analysis = analysis_options(k, a, s), .gyroscopic = {}};
+  report::GyroscopicReportSettings settings{.scales = s, .si = omega.has_value(), .analysis = analysis_options(k, a, s),
+                                            .model = k.model, .gyroscopic = {}};
   return in_space(a, n, settings, damping, eigenvalues, pointwise_strain);
 }
 
@@ -150,11 +168,13 @@ void bind_stability(py::module_& m) {
         py::arg("omega") = py::none(), py::arg("length") = 1.0, py::arg("gravity") = 9.81, py::arg("space") = 2,
         py::arg("damping") = 0.0, py::arg("elements") = py::none(), py::arg("ea") = 1e6, py::arg("ei") = 0.0,
         py::arg("density") = py::none(), py::arg("eigenvalues") = py::none(), py::arg("accuracy") = 1e-8,
-        py::arg("pointwise_strain") = false,
+        py::arg("pointwise_strain") = false, py::arg("model") = py::none(),
         R"(stability(alpha=None, mode=1, *, omega=None, length=1.0, gravity=9.81, space=2, damping=0.0,
-          elements=None, ea=1e6, ei=0.0, density=None, eigenvalues=None, accuracy=1e-8, pointwise_strain=False)
+          elements=None, ea=1e6, ei=0.0, density=None, eigenvalues=None, accuracy=1e-8, pointwise_strain=False,
+          model=None)
 
-The stability of one relative equilibrium from the ANCF cable: the statics by Newton from the shooting
+The stability of one relative equilibrium from the ANCF cable (in space, model="lumped": the bead-spring
+chain, as `stability --3d --model lumped`): the statics by Newton from the shooting
 shape, then in the plane (space=2, as `helicoseir stability --mode`) the lowest eigenvalues of
 K v = lambda M v, or in space (space=3) the spectrum of (lambda^2 M + lambda (G + damping M) + K) x = 0 with
 the rotation symmetry removed.
@@ -165,8 +185,9 @@ vertical state, at most 63. damping: gamma of D = gamma M relative to the rotati
 256 above alpha = 100). ea: EA/(mu g l) (default 1e6), ei: EI/(mu g l^3) (default 0); with density (kg/m)
 they are EA in N and EI in N m^2. eigenvalues: how many of the lowest are listed (1 to 50; default 6 in
 the plane, 12 and every unstable one in space). accuracy: of the shooting
-seed's y_free. pointwise_strain: the locking-prone plain Green strain, for comparison.
-Returns a record: alpha, mode, elements, space, the statics (y_free, y_free_shooting, x_free, min_tension,
+seed's y_free. pointwise_strain: the locking-prone plain Green strain, for comparison. model: space=3 only,
+"ancf" (default) or "lumped"; with "lumped" elements counts the beads (default 400, ei must be 0).
+Returns a record: alpha, mode, elements, space (in space also model), the statics (y_free, y_free_shooting, x_free, min_tension,
 max_tension_error, newton_iterations, warnings, q: the discrete equilibrium), eigenvalues, unstable_count and
 verdict ("stable", "divergence" or "flutter"). In the plane: eigenvalues real in g/l, ascending,
 eigenvectors (columns, M-orthonormal), inertia_unstable_count, si (as `--json` prints it). In space:

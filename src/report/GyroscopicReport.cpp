@@ -6,6 +6,7 @@
 
 #include "common/Errors.hpp"
 #include "common/Format.hpp"
+#include "gyroscopic/ModelFamily.hpp"
 #include "shooting/ContinuumReference.hpp"
 
 namespace helicoseir::report {
@@ -77,7 +78,7 @@ std::string summary_table(const gyroscopic::GyroscopicState& p, const Gyroscopic
   std::vector<std::vector<std::string>> rows = {
       {"alpha", format_number(p.alpha, 12)},
       {"mode", std::to_string(p.mode)},
-      {"elements", std::to_string(p.elements) + " (ANCF)"},
+      {"elements", mesh_text(p.model, p.elements)},
       {"verdict", verdict_name(s.verdict)},
       {"max real part", with_si(s.growth_rate, "1/s")},
       {"flutter frequency", s.verdict == gyroscopic::Verdict::Flutter ? with_si(s.frequency, "rad/s") : "-"},
@@ -140,7 +141,7 @@ std::vector<std::string> case_fields(const GyroscopicCase& c) {
 }  // namespace
 
 gyroscopic::GyroscopicState analyze_gyroscopic_point(double alpha, int mode, const GyroscopicReportSettings& settings) {
-  gyroscopic::GyroscopicState p = gyroscopic::analyze_state(settings.analysis, alpha, mode, settings.gyroscopic);
+  gyroscopic::GyroscopicState p = gyroscopic::analyze_state(settings.analysis, alpha, mode, settings.gyroscopic, settings.model);
   const std::string where = "mode " + std::to_string(mode) + " at alpha = " + format_number(alpha, 6);
   switch (p.failure) {
     case gyroscopic::StateFailure::None: break;
@@ -159,6 +160,22 @@ gyroscopic::GyroscopicState analyze_gyroscopic_point(double alpha, int mode, con
                              "; other --elements may help");
   }
   return p;
+}
+
+void require_model_options(lumped::ModelKind model, const ancf::AnalysisOptions& analysis) {
+  if (model != lumped::ModelKind::Lumped) return;
+  if (analysis.bending_stiffness != 0.0) {
+    throw InputError("--ei: EI/(mu g l^3) = " + format_number(analysis.bending_stiffness) + " is out of range with "
+                     "--model lumped; valid: 0 (the beads carry no bending stiffness)");
+  }
+  if (analysis.discretization.strain_degree == ancf::Discretization::kPointwiseStrain) {
+    throw InputError("--pointwise-strain: an option of the ANCF cable's strain; valid only with --model ancf");
+  }
+}
+
+std::string mesh_text(lumped::ModelKind model, int elements) {
+  return model == lumped::ModelKind::Lumped ? std::to_string(elements) + " beads (lumped chain)"
+                                            : std::to_string(elements) + " ANCF elements";
 }
 
 std::string verdict_name(gyroscopic::Verdict verdict) {
@@ -198,7 +215,7 @@ nlohmann::ordered_json gyroscopic_json(const gyroscopic::GyroscopicState& p, con
   j["alpha"] = round_significant(p.alpha);
   j["mode"] = p.mode;
   j["elements"] = p.elements;
-  j["model"] = "ancf";
+  j["model"] = lumped::model_kind_name(p.model);
   j["verdict"] = verdict_name(s.verdict);
   j["max_real_part"] = round_significant(s.growth_rate);
   j["flutter_frequency"] = flutter_frequency(s, 1.0);
@@ -262,9 +279,12 @@ std::string gyroscopic_table(const gyroscopic::GyroscopicState& p, const Gyrosco
          eigenvalue_table(p, settings);
 }
 
-std::string eigenvector_csv(const gyroscopic::GyroscopicState& p, const GyroscopicReportSettings& settings) {
+namespace {
+
+// eigenvector_csv's rows on the state's model in space.
+template <class Model>
+std::string eigenvector_rows(const gyroscopic::GyroscopicState& p, const Model& model) {
   const gyroscopic::GyroscopicSpectrum& s = p.spectrum;
-  const auto model = ancf::make_model<3>(p.alpha, settings.analysis);
   const auto equilibrium = model.node_positions(p.q);
   std::ostringstream out;
   out << "k,re_lambda,im_lambda,s,x,y,z,dx_re,dy_re,dz_re,dx_im,dy_im,dz_im\n";
@@ -282,6 +302,15 @@ std::string eigenvector_csv(const gyroscopic::GyroscopicState& p, const Gyroscop
     }
   }
   return out.str();
+}
+
+}  // namespace
+
+std::string eigenvector_csv(const gyroscopic::GyroscopicState& p, const GyroscopicReportSettings& settings) {
+  return gyroscopic::with_model_family(p.model, [&](auto family) {
+    using Spatial = typename decltype(family)::Spatial;
+    return eigenvector_rows(p, gyroscopic::make_family_model<Spatial>(p.alpha, settings.analysis));
+  });
 }
 
 }  // namespace helicoseir::report

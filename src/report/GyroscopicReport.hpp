@@ -11,13 +11,15 @@
 #include "chain/PaperCases.hpp"
 #include "common/Scales.hpp"
 #include "gyroscopic/GyroscopicState.hpp"
+#include "lumped/ModelKind.hpp"
 
 namespace helicoseir::report {
 
 struct GyroscopicReportSettings {
   PhysicalScales scales;
   bool si = false;                           // SI input was given: add the SI values
-  ancf::AnalysisOptions analysis;            // the statics and the mesh
+  ancf::AnalysisOptions analysis;            // the statics and the mesh (elements: the lumped chain's beads)
+  lumped::ModelKind model = lumped::ModelKind::Ancf;  // the discretization
   gyroscopic::GyroscopicOptions gyroscopic;  // damping, how many eigenvalues are listed
 };
 
@@ -25,6 +27,13 @@ struct GyroscopicReportSettings {
 // errors the command maps to exit codes (decided from StateFailure): a mode below its continuum branch point
 // InputError naming alpha_n; absent on the mesh, failed statics or spectrum ConvergenceError.
 gyroscopic::GyroscopicState analyze_gyroscopic_point(double alpha, int mode, const GyroscopicReportSettings& settings);
+
+// InputError naming --ei or --pointwise-strain when `analysis` asks the lumped chain for what it does not
+// have (a bending stiffness, the ANCF strain interpolation).
+void require_model_options(lumped::ModelKind model, const ancf::AnalysisOptions& analysis);
+
+// The discretization in words: "64 ANCF elements" or "400 beads (lumped chain)".
+std::string mesh_text(lumped::ModelKind model, int elements);
 
 // "stable", "flutter" or "divergence".
 std::string verdict_name(gyroscopic::Verdict verdict);

@@ -234,8 +234,8 @@ output::Figure spatial_diagram_figure(const gyroscopic::GyroscopicSweep& sweep,
   output::Figure f{"diagram_3d", "", {{"diagram_3d_runs.csv", runs_csv(sweep)}, {"diagram_3d_edges.csv", edges_csv(sweep)}},
                    1200, 700};
   std::ostringstream s;
-  s << "set title 'Relative equilibria and their stability in space (" << options.analysis.elements
-    << " elements, damping " << format_number(options.spectrum.damping, 4) << " sqrt(g/l); mirror branches -y alike)'\n"
+  s << "set title 'Relative equilibria and their stability in space (" << mesh_text(options.model, options.analysis.elements)
+    << ", damping " << format_number(options.spectrum.damping, 4) << " sqrt(g/l); mirror branches -y alike)'\n"
        "set xlabel 'alpha = omega^2 l / g'\nset ylabel 'free-end radius y_{free} / l'\n"
        "set offsets 0, 0, graph 0.06, graph 0.03\nset key outside right top vertical Left reverse spacing 1.2\n"
        "plot ";
@@ -308,7 +308,7 @@ std::string spatial_report(const gyroscopic::GyroscopicSweep& sweep, const gyros
                            bool figures_drawn) {
   std::ostringstream s;
   s << "# Stability in space (the Coriolis force)\n\n"
-    << options.analysis.elements << " ANCF elements, damping gamma = " << format_number(options.spectrum.damping, 6)
+    << mesh_text(options.model, options.analysis.elements) << ", damping gamma = " << format_number(options.spectrum.damping, 6)
     << " sqrt(g/l) relative to the rotating frame. Each sampled planar relative equilibrium is linearized in "
        "space, (lambda^2 M + lambda (G + gamma M) + K) x = 0, with the rotation symmetry removed; verdict "
        "`stable` (no eigenvalue with positive real part), `flutter` (the most unstable one complex) or "

@@ -24,6 +24,9 @@ struct StabilityReportSettings {
 // The elements of `stability` without --elements: 64, or 256 above alpha = 100, where high modes turn too
 // sharply for 64 elements (see README, statics).
 int default_elements(double alpha);
+// The lumped chain's beads without --elements: its edges of the flutter windows converge at second order in
+// 1/N, and on 400 beads they agree with the ANCF cable's within 1e-2 (tests/lumped/LumpedAgreementTest).
+inline constexpr int kDefaultBeads = 400;
 
 // One equilibrium: eigenvalues in g/l, SI values under "si".
 nlohmann::ordered_json point_json(const ancf::EquilibriumStability& point, const StabilityReportSettings& settings);

@@ -116,6 +116,43 @@ expect "no-figures: wrote lists every file" test "$(listed "$work/nofig.out")" =
 mkdir -p "$work/cwd" && (cd "$work/cwd" && sweep >"$work/cwd.out" 2>/dev/null)
 expect "no --out: the current folder, said" test -s "$work/cwd/flutter_windows.csv" -a -n "$(grep -F 'wrote ./{' "$work/cwd.out")"
 
+# --model lumped, the second discretization (a bead-spring chain, 400 beads by default): bad input, then through
+# the command line the agreement issue 12 asks of the two models: the same verdicts and negative counts at
+# sampled states (the paper's cases among them, every window of modes 2-4 visited), the growth inside the
+# windows of modes 2-4 within 1% (not at mode 4's second window, 0.043 wide: its edges move by 1e-2 with the
+# beads), and the edges of mode 2's window from the sweep within 1e-2 of the ANCF sweep's above.
+check "model unknown" 2 "^helicoseir: --model: 'beads' is not a model; valid: ancf \(the ANCF cable\) or lumped" -- stability --3d --mode 1 --alpha 5 --model beads
+check "model without --3d" 2 "--model requires --3d" -- stability --mode 1 --alpha 5 --model lumped
+check "lumped refuses ei" 2 "--ei: EI/\(mu g l\^3\) = 0.01 is out of range with --model lumped; valid: 0" -- stability --3d --mode 1 --alpha 5 --model lumped --ei 0.01
+check "lumped refuses pointwise strain" 2 "--pointwise-strain: .*valid only with --model ancf" -- stability --3d --mode 1 --alpha 5 --model lumped --pointwise-strain
+json --alpha 20 --mode 2 --model lumped >"$work/lumped.json"
+expect "lumped json names its model and beads" holds '.model == "lumped" and .elements == 400' "$work/lumped.json"
+expect "ancf json names its model" holds '.model == "ancf" and .elements == 64' "$work/flutter.json"
+"$bin" stability --3d --alpha 20 --mode 2 --model lumped >"$work/lumped.txt" 2>/dev/null
+expect "lumped table names the beads" grep -qE '^elements +400 beads \(lumped chain\)$' "$work/lumped.txt"
+"$bin" stability --3d --alpha 20 --mode 2 --model lumped --elements 100 --eigenvalues 2 --eigenvectors "$work/lumped_vectors.csv" >/dev/null 2>&1
+expect "lumped eigenvectors: a row per bead and the top" test "$(($(wc -l <"$work/lumped_vectors.csv") - 1))" -eq $((101 * 2))
+expect "lumped eigenvectors: the top fixed" test "$(awk -F, '$4 == 0 && ($8 != 0 || $9 != 0 || $10 != 0 || $11 != 0 || $12 != 0 || $13 != 0)' "$work/lumped_vectors.csv" | wc -l)" -eq 0
+state() { jq -c '[.verdict, .negative_in_plane, .negative_out_of_plane, .unstable_count]' "$1"; }
+for point in "0.5 0" "20 1" "14.6789 2" "20 2" "30 2" "30.4 3" "40.7747 3" "53.9 3" "48.75 4" "58.706 4" "50 5"; do
+  set -- $point
+  json --alpha "$1" --mode "$2" >"$work/a.json"
+  json --alpha "$1" --mode "$2" --model lumped >"$work/b.json"
+  expect "alpha $1 mode $2: same verdict and counts" test "$(state "$work/a.json")" = "$(state "$work/b.json")"
+  case $point in "20 2" | "30.4 3" | "53.9 3" | "48.75 4")
+    expect "alpha $1 mode $2: growth within 1%" holds -n --slurpfile a "$work/a.json" --slurpfile b "$work/b.json" \
+      '$a[0].verdict == "flutter" and ($b[0].max_real_part / $a[0].max_real_part - 1 | fabs) < 1e-2' ;;
+  esac
+done
+"$bin" stability --3d --modes 2 --alpha-max 22 --model lumped --quiet --no-figures --out "$work/lumped" >/dev/null 2>&1
+expect "lumped sweep: mode 2's window as the ANCF cable's" awk -F, '
+  FNR == 1 { file++; next }
+  $1 == 2 { n[file]++; start[file] = $2; end[file] = $3; growth[file] = $4 }
+  function off(a, b, tolerance) { return (a - b > tolerance || b - a > tolerance) }
+  END { exit !(n[1] == 1 && n[2] == 1 && !off(start[1], start[2], 1e-2) && !off(end[1], end[2], 1e-2) &&
+               !off(growth[2] / growth[1], 1, 1e-2)) }' "$work/s1/flutter_windows.csv" "$work/lumped/flutter_windows.csv"
+expect "lumped sweep report names the beads" grep -qF "400 beads (lumped chain)" "$work/lumped/report.md"
+
 # Same inputs, same bytes.
 json --alpha 20 --mode 2 >"$work/again.json"
 expect "json byte-identical" cmp -s "$work/flutter.json" "$work/again.json"

@@ -192,7 +192,7 @@ TEST(ModelKind, ParsesTheTwoNamesAndRefusesOthers) {
     FAIL() << "accepted ANCF2";
   } catch (const InputError& e) {
     const std::string what = e.what();
-    EXPECT_NE(what.find("model = 'ANCF2'"), std::string::npos) << what;
+    EXPECT_NE(what.find("'ANCF2' is not a model"), std::string::npos) << what;
     EXPECT_NE(what.find("ancf"), std::string::npos) << what;
     EXPECT_NE(what.find("lumped"), std::string::npos) << what;
   }

@@ -169,6 +169,25 @@ def test_stability_in_space():
     assert damped.verdict == "stable" and np.all(damped.eigenvalues.real < 0)
 
 
+def test_stability_in_space_on_the_lumped_chain_agrees_with_the_command_line(cli):
+    # model="lumped" is `--model lumped`: the same numbers to the printed digit, and the model in the record
+    r = helicoseir.stability(alpha=20.0, mode=2, space=3, model="lumped", elements=100)
+    j = cli.json("stability", "--alpha", 20, "--mode", 2, "--3d", "--model", "lumped", "--elements", 100)
+    assert [[printed(v.real), printed(v.imag)] for v in r.eigenvalues] == j["eigenvalues"]
+    for name in ("model", "verdict", "unstable_count", "negative_in_plane", "negative_out_of_plane", "krein",
+                 "elements", "warnings"):
+        assert getattr(r, name) == j[name], name
+    assert r.model == "lumped" and r.elements == 100
+    # three coordinates per bead below the fixed top: q holds the beads' positions only
+    assert r.q.shape[0] == 3 * 100 and r.eigenvectors.shape == (300, len(r.eigenvalues))
+    # the default is the ANCF cable, and both give mode 2's flutter at alpha = 20 with growth within 1%
+    default = helicoseir.stability(alpha=20.0, mode=2, space=3)
+    beads = helicoseir.stability(alpha=20.0, mode=2, space=3, model="lumped")
+    assert default.model == "ancf" and beads.elements == 400
+    assert default.verdict == beads.verdict == "flutter"
+    assert beads.growth_rate == pytest.approx(default.growth_rate, rel=1e-2)
+
+
 def messages_agree(cli, call, args):
     with pytest.raises(helicoseir.InputError) as raised:
         call()
@@ -195,6 +214,14 @@ def messages_agree(cli, call, args):
                                                                      "--damping", 1]),
     (lambda: helicoseir.stability(alpha=20.0, mode=2, space=3, damping=-1.0),
      ["stability", "--alpha", 20, "--mode", 2, "--3d", "--damping", -1]),
+    (lambda: helicoseir.stability(alpha=20.0, mode=2, space=3, model="beads"),
+     ["stability", "--alpha", 20, "--mode", 2, "--3d", "--model", "beads"]),
+    (lambda: helicoseir.stability(alpha=20.0, mode=2, model="lumped"),
+     ["stability", "--alpha", 20, "--mode", 2, "--model", "lumped"]),
+    (lambda: helicoseir.stability(alpha=20.0, mode=2, space=3, model="lumped", ei=0.01),
+     ["stability", "--alpha", 20, "--mode", 2, "--3d", "--model", "lumped", "--ei", 0.01]),
+    (lambda: helicoseir.stability(alpha=20.0, mode=2, space=3, model="lumped", pointwise_strain=True),
+     ["stability", "--alpha", 20, "--mode", 2, "--3d", "--model", "lumped", "--pointwise-strain"]),
     (lambda: helicoseir.simulate(alpha=20.0, time=0.0), ["simulate", "--alpha", 20, "--time", 0]),
     (lambda: helicoseir.simulate(omega=12.0, time=1.0, ea=1.0), ["simulate", "--omega", 12, "--time", 1, "--ea", 1]),
 ])
