@@ -8,11 +8,11 @@
 #include <map>
 #include <memory>
 #include <optional>
-#include <sstream>
 #include <thread>
 
 #include "ancf/StabilitySweep.hpp"
 #include "common/Errors.hpp"
+#include "common/Format.hpp"
 #include "common/Limits.hpp"
 #include "gyroscopic/ModelFamily.hpp"
 #include "shooting/ContinuumReference.hpp"
@@ -96,6 +96,7 @@ class BranchSweep {
     if (mode_ > 0 && !shooting::ContinuumReference().mode_exists(mode_, options_.alpha_max)) return finish();
     sample_uniformly();
     if (entries_.empty()) return finish();
+    sample_near_the_branch_point();
     refine_all();
     locate_all_edges();
     collect_windows();
@@ -118,6 +119,16 @@ class BranchSweep {
       branch_.failures.push_back({f.alpha, f.kind == ancf::SweepFailure::Kind::ModeAbsent ? StateFailure::ModeAbsent : StateFailure::Statics, f.reason});
     }
     for (const ancf::EquilibriumStability& p : sweep.points) add_planar(p);
+  }
+
+  // The uniform samples start a step above alpha_n, and the refinement works between samples: a window
+  // between the branch point and the first sample would be missed. One state half the narrowest window
+  // above alpha_n lies inside any window that wide opening at the branch point, and the refinement between
+  // it and the first sample watches the rest.
+  void sample_near_the_branch_point() {
+    if (mode_ == 0) return;
+    const double alpha = branch_.alpha_start + 0.5 * options_.narrowest_window;
+    if (alpha < entries_.begin()->first) add_state(alpha);
   }
 
   Spatial spatial_at(double alpha) {
@@ -311,9 +322,7 @@ int thread_count(const GyroscopicSweepOptions& options, std::size_t branches) {
 
 void GyroscopicSweepOptions::validate() const {
   const auto refuse = [](const std::string& name, double value, const std::string& range) {
-    std::ostringstream msg;
-    msg << name << " = " << value << " is out of range: use " << range;
-    throw InputError(msg.str());
+    throw InputError(name + " = " + format_number(value) + " is out of range: use " + range);
   };
   if (modes.empty()) throw InputError("no modes selected: give at least one mode (0 = the vertical state)");
   for (int m : modes) {

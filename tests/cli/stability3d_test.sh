@@ -153,6 +153,12 @@ expect "lumped sweep: mode 2's window as the ANCF cable's" awk -F, '
                !off(growth[2] / growth[1], 1, 1e-2)) }' "$work/s1/flutter_windows.csv" "$work/lumped/flutter_windows.csv"
 expect "lumped sweep report names the beads" grep -qF "400 beads (lumped chain)" "$work/lumped/report.md"
 
+# A coarse mesh ends (a 16-element sweep of modes 1-5 was reported to hang; measured: 19 s on one thread to
+# alpha 60, 43 s to alpha 200): within 120 s, exit 3 naming the states whose statics fail (mode 5 near
+# alpha 56, whose turns 16 elements cannot follow, and next to alpha_5).
+limit=120 check "16-element sweep of modes 1-5 ends" 3 "did not converge \(mode 5 at alpha 55\.7381 55\.9701 56\.2072\)" -- \
+  stability --3d --modes 1-5 --alpha-max 60 --elements 16 --quiet --no-figures --out "$work/coarse"
+
 # Same inputs, same bytes.
 json --alpha 20 --mode 2 >"$work/again.json"
 expect "json byte-identical" cmp -s "$work/flutter.json" "$work/again.json"

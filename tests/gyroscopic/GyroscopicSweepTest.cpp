@@ -92,6 +92,34 @@ TEST(GyroscopicSweep, RefinementFindsWindowsNarrowerThanTheStep) {
   EXPECT_NEAR(c.branches[0].windows[0].alpha_end, f.branches[0].windows[0].alpha_end, 1e-4);
 }
 
+// Mode 4's first window, [48.7173, 48.7857] on 64 elements (0.068 wide), lies between two samples of a
+// step of 2: only the Krein watching finds it, with the same edges (to the 1e-4 of both) as the sweep at
+// the default step of 0.25, which samples it directly.
+TEST(GyroscopicSweep, RefinementFindsModeFoursNarrowWindowAsTheFineSweep) {
+  GyroscopicSweepOptions fine = sweep_of({4}, 50.0);
+  GyroscopicSweepOptions coarse = fine;
+  coarse.step = 2.0;
+  const GyroscopicSweep f = run(fine), c = run(coarse);
+  ASSERT_EQ(f.branches[0].windows.size(), 1u);
+  ASSERT_EQ(c.branches[0].windows.size(), 1u);
+  EXPECT_NEAR(f.branches[0].windows[0].alpha_start, 48.7173, 1e-4);
+  EXPECT_NEAR(f.branches[0].windows[0].alpha_end, 48.7857, 1e-4);
+  EXPECT_NEAR(c.branches[0].windows[0].alpha_start, f.branches[0].windows[0].alpha_start, 1e-4);
+  EXPECT_NEAR(c.branches[0].windows[0].alpha_end, f.branches[0].windows[0].alpha_end, 1e-4);
+}
+
+// The uniform samples start a step above alpha_n: the sweep also samples half the narrowest window above
+// it, so that no window that wide can open at the branch point unseen.
+TEST(GyroscopicSweep, SamplesNextToTheBranchPoint) {
+  GyroscopicSweepOptions o = sweep_of({1, 2, 3}, 22.0);
+  o.step = 1.0;
+  for (const GyroscopicBranch& b : run(o).branches) {
+    ASSERT_FALSE(b.samples.empty()) << b.mode;
+    EXPECT_EQ(b.status, BranchStatus::Converged) << b.mode;
+    EXPECT_NEAR(b.samples.front().alpha, b.alpha_start + 0.5 * o.narrowest_window, 1e-12 * b.alpha_start) << b.mode;
+  }
+}
+
 bool same_samples(const GyroscopicBranch& x, const GyroscopicBranch& y) {
   if (x.samples.size() != y.samples.size() || x.windows.size() != y.windows.size()) return false;
   for (std::size_t k = 0; k < x.samples.size(); ++k) {
