@@ -77,35 +77,31 @@ TEST(GyroscopicSweep, FlutterWindowEdgesAreVerifiedByDirectStates) {
   EXPECT_NEAR(s.branches[1].windows[1].alpha_end, 55.953, 1e-2);
 }
 
-// Sampled ten times more coarsely than the default (8 steps of 2.66 from alpha_3 to 40, none of them in
-// the window), the sweep still finds mode 3's window near 30 (0.61 wide) by refining where the
-// Krein-opposite frequencies cross, with the same edges to 1e-4.
-TEST(GyroscopicSweep, RefinementFindsWindowsNarrowerThanTheStep) {
-  GyroscopicSweepOptions fine = sweep_of({3}, 40.0);
+// The one window of `mode` below alpha_max, found at `coarse_step` (no sample in it) by refining where the
+// Krein-opposite frequencies cross, with the edges of the default step's sweep to 1e-4; that window.
+FlutterWindow expect_refinement_finds_the_window(int mode, double alpha_max, double coarse_step) {
+  GyroscopicSweepOptions fine = sweep_of({mode}, alpha_max);
   GyroscopicSweepOptions coarse = fine;
-  coarse.step = 3.0;
+  coarse.step = coarse_step;
   const GyroscopicSweep f = run(fine), c = run(coarse);
-  ASSERT_EQ(f.branches[0].windows.size(), 1u);
-  ASSERT_EQ(c.branches[0].windows.size(), 1u);
+  EXPECT_EQ(f.branches[0].windows.size(), 1u);
+  EXPECT_EQ(c.branches[0].windows.size(), 1u);
+  if (f.branches[0].windows.size() != 1 || c.branches[0].windows.size() != 1) return {};
   EXPECT_GT(c.branches[0].refined_states, 0);
   EXPECT_NEAR(c.branches[0].windows[0].alpha_start, f.branches[0].windows[0].alpha_start, 1e-4);
   EXPECT_NEAR(c.branches[0].windows[0].alpha_end, f.branches[0].windows[0].alpha_end, 1e-4);
+  return f.branches[0].windows[0];
 }
 
-// Mode 4's first window, [48.7173, 48.7857] on 64 elements (0.068 wide), lies between two samples of a
-// step of 2: only the Krein watching finds it, with the same edges (to the 1e-4 of both) as the sweep at
-// the default step of 0.25, which samples it directly.
+// Sampled ten times more coarsely than the default (8 steps of 2.66 from alpha_3 to 40, none of them in
+// the window): mode 3's window near 30 (0.61 wide).
+TEST(GyroscopicSweep, RefinementFindsWindowsNarrowerThanTheStep) { expect_refinement_finds_the_window(3, 40.0, 3.0); }
+
+// Mode 4's first window, [48.7173, 48.7857] on 64 elements (0.068 wide), between two samples of a step of 2.
 TEST(GyroscopicSweep, RefinementFindsModeFoursNarrowWindowAsTheFineSweep) {
-  GyroscopicSweepOptions fine = sweep_of({4}, 50.0);
-  GyroscopicSweepOptions coarse = fine;
-  coarse.step = 2.0;
-  const GyroscopicSweep f = run(fine), c = run(coarse);
-  ASSERT_EQ(f.branches[0].windows.size(), 1u);
-  ASSERT_EQ(c.branches[0].windows.size(), 1u);
-  EXPECT_NEAR(f.branches[0].windows[0].alpha_start, 48.7173, 1e-4);
-  EXPECT_NEAR(f.branches[0].windows[0].alpha_end, 48.7857, 1e-4);
-  EXPECT_NEAR(c.branches[0].windows[0].alpha_start, f.branches[0].windows[0].alpha_start, 1e-4);
-  EXPECT_NEAR(c.branches[0].windows[0].alpha_end, f.branches[0].windows[0].alpha_end, 1e-4);
+  const FlutterWindow w = expect_refinement_finds_the_window(4, 50.0, 2.0);
+  EXPECT_NEAR(w.alpha_start, 48.7173, 1e-4);
+  EXPECT_NEAR(w.alpha_end, 48.7857, 1e-4);
 }
 
 // The uniform samples start a step above alpha_n: the sweep also samples half the narrowest window above
