@@ -44,7 +44,7 @@ void register_compare(CLI::App& app, Action& action) {
                   "CSV with header source,mode,alpha,quantity,value[,uncertainty]; quantity one of tau_free, "
                   "y_free, x_free, t_top, phi_top_deg, top_tension (at alpha) or alpha_critical (alpha empty)")
       ->required();
-  cmd->add_option("--out", options->out, "output folder, created if needed (default .)");
+  cmd->add_option("--out", options->out, "output folder, created if needed (default: the current folder)");
   cmd->add_flag("--log-alpha", options->log_alpha, "logarithmic alpha axis in comparison.png/.svg");
   cmd->add_flag("--quiet", options->quiet, "no progress on stderr");
   cmd->callback([options, &action] { action = [options] { return run_compare(*options); }; });

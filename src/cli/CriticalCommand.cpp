@@ -28,7 +28,7 @@ void register_critical(CLI::App& app, Action& action) {
   auto* cmd = app.add_subcommand("critical",
                                  "Critical values alpha_n = j0n^2/4 where mode n leaves the vertical state, and the "
                                  "hanging chain's angular frequencies omega_n = (j0n/2) sqrt(g/l) in rad/s");
-  cmd->add_option("--modes", options->modes, "number of modes, 1 to 100000")->transform(integer_in(1, kMaxSamples));
+  cmd->add_option("--modes", options->modes, "number of modes, 1 to 100000 (default 5)")->transform(integer_in(1, kMaxSamples));
   options->input.add_scale_options(cmd);
   cmd->add_flag("--json", options->json,
                 "print a JSON array of {mode, j0, alpha, omega, a2, onset_coefficient, onset_correction}: the pitchfork "

@@ -83,7 +83,8 @@ void register_diagram(CLI::App& app, Action& action) {
                         ->transform(kPositive);
   add_accuracy_option(cmd, options->settings.shooting.accuracy, "a label's y_free");
   auto* at = cmd->add_option("--at", options->settings.labels,
-                             "labelled points (UZ): comma-separated alpha values, each in (alpha_N, alpha-max]")
+                             "labelled points (UZ): comma-separated alpha values, each in (alpha_N, alpha-max] where N "
+                             "is the first mode of --modes (default: none)")
                  ->delimiter(',')
                  ->transform(kPositive);
   auto* at_omega = cmd->add_option("--at-omega", options->at_omega,
@@ -95,7 +96,7 @@ void register_diagram(CLI::App& app, Action& action) {
   options->input.add_scale_options(cmd);
   cmd->add_flag("--log-alpha", options->log_alpha, "logarithmic alpha axis in diagram.png/.svg");
   cmd->add_flag("--onset", options->onset, "draw the normal-form onset law beside each branch (onset_law.csv)");
-  cmd->add_option("--out", options->out, "output folder, created if needed (default .)");
+  cmd->add_option("--out", options->out, "output folder, created if needed (default: the current folder)");
   cmd->add_flag("--quiet", options->quiet, "no progress on stderr");
   cmd->callback([options, &action] { action = [options] { return run_diagram(*options); }; });
 }

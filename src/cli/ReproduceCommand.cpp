@@ -57,7 +57,7 @@ int run_reproduce(const ReproduceOptions& o) {
 void register_reproduce(CLI::App& app, Action& action) {
   auto options = std::make_shared<ReproduceOptions>();
   auto* cmd = app.add_subcommand("reproduce", "Run the paper end to end: tables, figures and report.md in one folder");
-  cmd->add_option("--out", options->out, "output folder (created if needed)");
+  cmd->add_option("--out", options->out, "output folder, created if needed (default: results)");
   cmd->add_option("--data", options->data, "comparison data CSV, checked before any work (default: the shipped example)");
   cmd->add_flag("--quiet", options->quiet, "no progress on stderr");
   cmd->callback([options, &action] { action = [options] { return run_reproduce(*options); }; });

@@ -125,7 +125,7 @@ int run_point(const StabilityOptions& o) {
   refuse_locking(o, r);
   print_warnings(r.warnings);
   const nlohmann::ordered_json j = report::point_json(r, settings);
-  std::cout << (o.json ? report::dump(j) : report::key_value_text(j));
+  std::cout << (o.json ? report::dump(j) : report::text_table(j));
   return 0;
 }
 
@@ -271,7 +271,7 @@ void register_stability(CLI::App& app, Action& action) {
   auto* json =
       cmd->add_flag("--json", o->json,
                     "one point: print one JSON object (eigenvalues in g/l, with --3d in sqrt(g/l); SI under \"si\")");
-  auto* out = cmd->add_option("--out", o->out, "sweep: output folder, created if needed (default .)");
+  auto* out = cmd->add_option("--out", o->out, "sweep: output folder, created if needed (default: the current folder)");
   // An option of the other form would be silently ignored: refuse it instead.
   exclude_each_other({mode, cmd->get_option("--alpha"), cmd->get_option("--omega"), json, eigenvectors},
                      {modes, alpha_max, omega_max, points, out, threads});

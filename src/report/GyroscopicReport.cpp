@@ -7,6 +7,7 @@
 #include "common/Errors.hpp"
 #include "common/Format.hpp"
 #include "gyroscopic/ModelFamily.hpp"
+#include "report/TextTable.hpp"
 #include "shooting/ContinuumReference.hpp"
 
 namespace helicoseir::report {
@@ -40,30 +41,6 @@ Json si_json(const gyroscopic::GyroscopicState& p, const GyroscopicReportSetting
   si["flutter_frequency_rad_s"] = flutter_frequency(p.spectrum, unit);
   si["eigenvalues_per_s"] = eigenvalue_list(p.spectrum, unit);
   return si;
-}
-
-enum class Values { Left, Right };
-
-// Columns padded to their widest cell, two spaces apart; the first column left-aligned, the others as
-// `values` says (numbers right-aligned, so that their digits line up).
-std::string aligned(const std::vector<std::vector<std::string>>& rows, Values values) {
-  std::vector<std::size_t> width;
-  for (const auto& row : rows) {
-    width.resize(std::max(width.size(), row.size()), 0);
-    for (std::size_t c = 0; c < row.size(); ++c) width[c] = std::max(width[c], row[c].size());
-  }
-  std::ostringstream out;
-  for (const auto& row : rows) {
-    std::string line;
-    for (std::size_t c = 0; c < row.size(); ++c) {
-      const std::string pad(width[c] - row[c].size(), ' ');
-      const bool left = c == 0 || values == Values::Left;
-      line += (c == 0 ? "" : "  ") + (left ? row[c] + pad : pad + row[c]);
-    }
-    line.erase(line.find_last_not_of(' ') + 1);
-    out << line << '\n';
-  }
-  return out.str();
 }
 
 std::string krein_text(int sign) { return sign > 0 ? "+1" : sign < 0 ? "-1" : "0"; }

@@ -7,6 +7,7 @@
 
 #include "common/Format.hpp"
 #include "common/Limits.hpp"
+#include "report/TextTable.hpp"
 
 namespace helicoseir::report {
 
@@ -62,19 +63,46 @@ void add_nodes_json(nlohmann::ordered_json& j, const shooting::NodeStructure& no
   }
 }
 
-std::string key_value_text(const nlohmann::ordered_json& j) {
-  std::ostringstream out;
+namespace {
+
+// One value as the CSVs write it: numbers by format_number, text as it is, "-" for null.
+std::string value_text(const nlohmann::ordered_json& v) {
+  if (v.is_null()) return "-";
+  if (v.is_string()) return v.get<std::string>();
+  if (v.is_number_integer()) return std::to_string(v.get<long long>());
+  if (v.is_number()) return format_number(v.get<double>());
+  if (v.is_boolean()) return v.get<bool>() ? "true" : "false";
+  // An array of values: comma separated; of objects (the subchains): "name value" pairs.
+  std::string text;
+  for (const auto& [key, element] : v.items()) {
+    if (!text.empty()) text += ", ";
+    text += v.is_object() ? key + " " + value_text(element) : value_text(element);
+  }
+  return text.empty() ? "none" : text;
+}
+
+// The rows of `j`: a nested object's keys with dots (si.omega_rad_s, as docs/formats.md names them), each
+// object of an array in a row of its own (subchains[1], from 1).
+void add_rows(const nlohmann::ordered_json& j, const std::string& prefix, std::vector<std::vector<std::string>>& rows) {
   for (const auto& [key, value] : j.items()) {
-    if (key != "subchains") {
-      out << key << " = " << value << '\n';
-      continue;
-    }
-    for (const auto& part : value) {
-      out << "subchain = node " << part["node"] << ", length " << part["length"] << ", alpha " << part["alpha"]
-          << ", mode " << part["mode"] << '\n';
+    if (value.is_object()) {
+      add_rows(value, prefix + key + ".", rows);
+    } else if (value.is_array() && !value.empty() && value.front().is_object()) {
+      for (std::size_t k = 0; k < value.size(); ++k) {
+        rows.push_back({prefix + key + "[" + std::to_string(k + 1) + "]", value_text(value[k])});
+      }
+    } else {
+      rows.push_back({prefix + key, value_text(value)});
     }
   }
-  return out.str();
+}
+
+}  // namespace
+
+std::string text_table(const nlohmann::ordered_json& j) {
+  std::vector<std::vector<std::string>> rows;
+  add_rows(j, "", rows);
+  return aligned(rows, Values::Left);
 }
 
 void write_shape_csv(std::ostream& out, const shooting::Equilibrium& e) {

@@ -20,9 +20,10 @@ nlohmann::ordered_json to_json(const shooting::Equilibrium& e);
 nlohmann::ordered_json to_si_json(const shooting::Equilibrium& e, const PhysicalScales& scales);
 // Adds "nodes" (the zeros of y from the top) and "subchains" (the part below each node) to `j`.
 void add_nodes_json(nlohmann::ordered_json& j, const shooting::NodeStructure& nodes);
-// `key = value` lines of a flat object; the subchains one per line, since a JSON array of objects is not
-// readable there.
-std::string key_value_text(const nlohmann::ordered_json& j);
+// The text form of a command's JSON: a table of two aligned columns, key and value, with the JSON's keys
+// (nested ones with dots: si.omega_rad_s), numbers as the CSVs write them, lists comma separated, and each
+// object of a list (a subchain) in a row of its own.
+std::string text_table(const nlohmann::ordered_json& j);
 // s,x,y,phi,tension
 void write_shape_csv(std::ostream& out, const shooting::Equilibrium& e);
 // Dumps JSON with two-space indent, every non-integer number written by format_number (15 significant

@@ -87,7 +87,7 @@ OnsetRoot onset_root(double alpha, double relative_tolerance) {
   const double s = 0.5 * (a + b);
   // d s / s = dJ0 / |J0| + dH / |H|; the Runge-Kutta part is bounded by ten times its tolerance.
   const double relative_error_s = linear_part.error / std::abs(linear_part.value) + 10.0 * relative_tolerance;
-  return {std::sqrt(s), 0.5 * relative_error_s + 0.5 * (b - a) / s};
+  return {std::sqrt(s), 0.5 * relative_error_s + 0.5 * (b - a) / s, static_cast<int>(iterations)};
 }
 
 }  // namespace helicoseir::shooting

@@ -18,6 +18,7 @@ double onset_nonlinear_part(double alpha, double s, double relative_tolerance);
 struct OnsetRoot {
   double tau0 = 0.0;            // free-end slope of the branch nearest the vertical state at alpha
   double relative_error = 0.0;  // bound on the relative error of tau0, and so of y_free = tau0 / alpha
+  int iterations = 0;           // TOMS 748 iterations of the bracketed root
 };
 
 // The smallest positive root s of J0(2 sqrt(alpha)) + s H(s), i.e. the branch born at the alpha_n just

@@ -213,7 +213,7 @@ Deflated deflate(const Shot& shot) {
 // cancellation (its error is about 1e-13 / (2 distance)), so the onset formulation takes over.
 constexpr double kOnsetDistance = 1e-3;
 
-double ShootingSolver::onset_mode_root(double alpha, int mode) const {
+ShootingSolver::Root ShootingSolver::onset_mode_root(double alpha, int mode) const {
   const OnsetRoot root = onset_root(alpha, options_.relative_tolerance);
   if (!(root.relative_error <= options_.accuracy)) {
     const double critical = linear::critical_alpha(mode);
@@ -227,10 +227,10 @@ double ShootingSolver::onset_mode_root(double alpha, int mode) const {
         << " (--accuracy), or choose an alpha farther from alpha_" << mode << " = " << critical;
     throw ConvergenceError(msg.str());
   }
-  return root.tau0;
+  return {root.tau0, root.iterations};
 }
 
-double ShootingSolver::mode_root(double alpha, int mode) const {
+ShootingSolver::Root ShootingSolver::mode_root(double alpha, int mode) const {
   if (alpha / linear::critical_alpha(mode) - 1.0 < kOnsetDistance) return onset_mode_root(alpha, mode);
   // The count is >= mode for the smallest amplitudes (linear theory) and 0 for a nearly horizontal end.
   double lo = 1e-12, hi = 1.0 - 1e-12;
@@ -253,19 +253,19 @@ double ShootingSolver::mode_root(double alpha, int mode) const {
   return bracketed_root(alpha, lo, hi);
 }
 
-double ShootingSolver::bracketed_root(double alpha, double y_lo, double y_hi) const {
+ShootingSolver::Root ShootingSolver::bracketed_root(double alpha, double y_lo, double y_hi) const {
   // Newton on G in tau0, kept inside the bracket by bisection (rtsafe).
   double lo = alpha * y_lo, hi = alpha * y_hi;
   const bool rising = deflate(shoot_to_tolerance(lo, alpha, kBracketingTolerance)).value < 0.0;
   double t = 0.5 * (lo + hi);
-  for (int it = 0; it < 200; ++it) {
+  for (int it = 1; it <= 200; ++it) {
     const Deflated g = deflate(shoot(t, alpha));
     if ((g.value < 0.0) == rising) lo = t; else hi = t;
     double next = t - g.value / g.slope;
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
     const double step = std::abs(next - t);
     t = next;
-    if (step <= 1e-12 * std::abs(t) || hi - lo <= 1e-15 * std::abs(t)) return t;
+    if (step <= 1e-12 * std::abs(t) || hi - lo <= 1e-15 * std::abs(t)) return {t, it};
   }
   std::ostringstream msg;
   msg << "Newton in the bracket tau_free in [" << lo << ", " << hi << "] at alpha = " << alpha
@@ -295,6 +295,12 @@ Equilibrium ShootingSolver::refine(double alpha, double tau0_guess, int samples)
   msg << "Newton did not converge at alpha = " << alpha << " from tau_free = " << tau0_guess
       << " (|R/tau0| per iteration:" << history.str() << "); start closer, e.g. from the continuation";
   throw ConvergenceError(msg.str());
+}
+
+Equilibrium ShootingSolver::describe(const Root& root, double alpha, int samples) const {
+  Equilibrium e = describe(root.tau0, alpha, samples);
+  e.newton_iterations = root.iterations;
+  return e;
 }
 
 std::vector<Equilibrium> ShootingSolver::all_equilibria(double alpha, int samples) const {

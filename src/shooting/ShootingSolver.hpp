@@ -51,6 +51,8 @@ struct Equilibrium {
   double phi_top_deg = 0.0;   // top slope angle, degrees
   double top_tension = 0.0;   // / (mu g l)
   double residual = 0.0;      // R at the solution
+  // Iterations of the root finder: Newton (refine), the safeguarded Newton in the mode's bracket, or within
+  // 1e-3 of alpha_n the TOMS 748 steps of the onset formulation (solve); 0 for a shape only described.
   int newton_iterations = 0;
   std::vector<ShapeSample> shape;
 };
@@ -90,9 +92,16 @@ class ShootingSolver {
 
  private:
   Shot shoot_to_tolerance(double tau0, double alpha, double relative_tolerance) const;
-  double mode_root(double alpha, int mode) const;
-  double onset_mode_root(double alpha, int mode) const;
-  double bracketed_root(double alpha, double y_lo, double y_hi) const;
+  // The free-end slope of a mode and the iterations of the root finder that found it.
+  struct Root {
+    double tau0;
+    int iterations;
+  };
+  Root mode_root(double alpha, int mode) const;
+  Root onset_mode_root(double alpha, int mode) const;
+  Root bracketed_root(double alpha, double y_lo, double y_hi) const;
+  // The equilibrium at a root, with the root finder's iterations as its newton_iterations.
+  Equilibrium describe(const Root& root, double alpha, int samples) const;
   ShootingOptions options_;
 };
 

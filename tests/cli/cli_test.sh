@@ -27,6 +27,19 @@ check "unwritable shape" 2 "cannot write" -- solve --alpha 10 --mode 1 --shape /
 
 # Results: JSON that parses, SI keys with SI input, CSV with a header.
 check "solve json" 0 '"y_free"' -- solve --alpha 40.8 --mode 3 --json
+check "solve counts its iterations" 0 '"newton_iterations": [1-9]' -- solve --alpha 40.8 --mode 3 --json
+# Without --json: a table of the JSON's keys, aligned, not key = value lines.
+check "solve text is a table" 0 "^y_free +0\.[0-9]{10}" -- solve --alpha 40.8 --mode 3
+check "solve text subchains" 0 "^subchains\[2\] +node 0\.[0-9]+, length" -- solve --alpha 40.8 --mode 3
+check "stability text si" 0 "^si\.omega_rad_s +12$" -- stability --omega 12 --mode 2 --elements 16
+expect "solve text has no key = value" test -z "$("$bin" solve --alpha 40.8 --mode 3 | grep ' = ')"
+# --help states every default.
+for c in "critical|--modes .*default 5" "solve|--mode .*default 1" "solve|--samples .*default 201" \
+  "simulate|--mode .*default 2" "simulate|overlaid positions in frames.png.*default 0.05" "reproduce|--out .*default: results" \
+  "diagram|--out .*default: the current folder" "compare|--out .*default: the current folder" \
+  "stability|sweep: output folder.*default: the current folder" "diagram|where N is the first mode of --modes"; do
+  check "help ${c%%|*}: ${c#*|}" 0 "${c#*|}" -- "${c%%|*}" --help
+done
 # Mode 3 has two nodes, each with the part below it as a subchain.
 check "solve nodes" 0 '"subchains"' -- solve --alpha 40.8 --mode 3 --json
 expect "solve two nodes" test "$("$bin" solve --alpha 40.8 --mode 3 --json 2>/dev/null | grep -c '"node":')" = 2

@@ -45,5 +45,26 @@ TEST(Json, DigitsInsideStringsAreNotNumbers) {
   EXPECT_NE(text.find("\"value\": 0.3\n"), std::string::npos) << text;
 }
 
+// The text form (solve and stability without --json): two aligned columns, the JSON's keys with dots for
+// nested objects, the same digits as the JSON, each subchain in a row of its own.
+TEST(Json, TextTableHasTheKeysAlignedAndTheJsonsDigits) {
+  nlohmann::ordered_json j;
+  j["alpha"] = std::strtod("2.40482555769577", nullptr);
+  j["newton_iterations"] = 7;
+  j["eigenvalues"] = {0.1 + 0.2, -7.5};
+  j["warnings"] = nlohmann::ordered_json::array();
+  j["si"]["omega_rad_s"] = 12.0;
+  j["subchains"] = {{{"node", 0.5}, {"mode", 1}}, {{"node", 0.75}, {"mode", 2}}};
+  const std::string expected =
+      "alpha              2.40482555769577\n"
+      "newton_iterations  7\n"
+      "eigenvalues        0.3, -7.5\n"
+      "warnings           none\n"
+      "si.omega_rad_s     12\n"
+      "subchains[1]       node 0.5, mode 1\n"
+      "subchains[2]       node 0.75, mode 2\n";
+  EXPECT_EQ(text_table(j), expected);
+}
+
 }  // namespace
 }  // namespace helicoseir::report

@@ -73,6 +73,20 @@ TEST(ShootingSolver, SolutionsAreReportedWithPositiveFreeEndRadius) {
   }
 }
 
+TEST(ShootingSolver, SolveReportsTheIterationsOfItsRootFinder) {
+  const ShootingSolver solver;
+  // Away from alpha_n: bisection to a 5% bracket, then Newton, quadratic from there: a few steps, never 0.
+  const Equilibrium bracketed = solver.solve(14.7, 2);
+  EXPECT_GE(bracketed.newton_iterations, 2);
+  EXPECT_LE(bracketed.newton_iterations, 20);
+  // Within 1e-3 of alpha_1: the onset formulation's TOMS 748 steps, at most its cap of 60.
+  const Equilibrium onset = solver.solve(linear::critical_alpha(1) * (1.0 + 1e-4), 1);
+  EXPECT_GE(onset.newton_iterations, 1);
+  EXPECT_LE(onset.newton_iterations, 60);
+  // Newton started at the converged slope stops after its first step, which is below the rounding floor.
+  EXPECT_EQ(solver.refine(14.7, bracketed.tau_free).newton_iterations, 1);
+}
+
 TEST(ShootingSolver, IndependentOfToleranceSeriesOrderAndStartPoint) {
   // The accuracy target: y_free, t_top, phi_top_deg to 1e-10 relative.
   const ShootingSolver reference;
