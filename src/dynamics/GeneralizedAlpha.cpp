@@ -1,5 +1,6 @@
 #include "dynamics/GeneralizedAlpha.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -34,21 +35,87 @@ State GeneralizedAlpha::initial_state(double t, Vector q, Vector v) const {
   return State{t, std::move(q), std::move(v), std::move(a)};
 }
 
-void GeneralizedAlpha::factorize(const SparseMatrix& effective, double h) {
-  // A model that prunes exact zeros from K changes the pattern; only then is the analysis redone.
-  const bool gyroscopic = system_.gyroscopic() != nullptr;
-  if (effective.nonZeros() != analyzed_nonzeros_) {
-    if (gyroscopic) {
-      gyroscopic_solver_.analyzePattern(effective);
-    } else {
-      symmetric_solver_.analyzePattern(effective);
+namespace {
+
+// Where each stored entry of `part` sits in the values of `whole`, whose pattern contains part's.
+std::vector<int> slots_in(const SparseMatrix& whole, const SparseMatrix& part) {
+  std::vector<int> slots;
+  slots.reserve(static_cast<std::size_t>(part.nonZeros()));
+  const int* outer = whole.outerIndexPtr();
+  const int* inner = whole.innerIndexPtr();
+  for (Eigen::Index col = 0; col < part.outerSize(); ++col) {
+    for (SparseMatrix::InnerIterator it(part, col); it; ++it) {
+      const int* hit = std::lower_bound(inner + outer[col], inner + outer[col + 1], static_cast<int>(it.row()));
+      slots.push_back(static_cast<int>(hit - inner));
     }
-    analyzed_nonzeros_ = effective.nonZeros();
+  }
+  return slots;
+}
+
+std::vector<int> pattern_of(const SparseMatrix& m) {
+  std::vector<int> p(m.outerIndexPtr(), m.outerIndexPtr() + m.outerSize() + 1);
+  p.insert(p.end(), m.innerIndexPtr(), m.innerIndexPtr() + m.nonZeros());
+  return p;
+}
+
+// values[slots[k]] += factor * (k-th stored value of m), m in storage order.
+void add_scaled(double* values, const std::vector<int>& slots, double factor, const SparseMatrix& m) {
+  std::size_t k = 0;
+  for (Eigen::Index col = 0; col < m.outerSize(); ++col) {
+    for (SparseMatrix::InnerIterator it(m, col); it; ++it) values[slots[k++]] += factor * it.value();
+  }
+}
+
+}  // namespace
+
+bool GeneralizedAlpha::stiffness_pattern_changed() const {
+  const auto n = static_cast<std::size_t>(stiffness_.outerSize() + 1 + stiffness_.nonZeros());
+  return !stiffness_.isCompressed() || stiffness_pattern_.size() != n ||
+         !std::equal(stiffness_.outerIndexPtr(), stiffness_.outerIndexPtr() + stiffness_.outerSize() + 1,
+                     stiffness_pattern_.begin()) ||
+         !std::equal(stiffness_.innerIndexPtr(), stiffness_.innerIndexPtr() + stiffness_.nonZeros(),
+                     stiffness_pattern_.begin() + stiffness_.outerSize() + 1);
+}
+
+void GeneralizedAlpha::build_effective_pattern() {
+  stiffness_.makeCompressed();
+  const SparseMatrix& m = system_.mass();
+  SparseMatrix pattern = stiffness_ + m;
+  if (const SparseMatrix* g = system_.gyroscopic()) pattern += *g;
+  pattern.makeCompressed();
+  effective_ = std::move(pattern);
+  stiffness_pattern_ = pattern_of(stiffness_);
+  stiffness_slots_ = slots_in(effective_, stiffness_);
+  mass_slots_ = slots_in(effective_, m);
+  if (const SparseMatrix* g = system_.gyroscopic()) gyroscopic_slots_ = slots_in(effective_, *g);
+  analyzed_nonzeros_ = -1;  // a new pattern: analyze it again
+}
+
+void GeneralizedAlpha::assemble_effective(const Vector& q_f, double gyroscopic_coefficient) {
+  system_.stiffness_into(q_f, stiffness_);
+  if (stiffness_pattern_changed()) build_effective_pattern();
+  // As (1 - alpha_f) K + c M + c_v G entry by entry: an entry of one term alone is that term's product.
+  double* values = effective_.valuePtr();
+  std::fill(values, values + effective_.nonZeros(), 0.0);
+  add_scaled(values, stiffness_slots_, 1.0 - alpha_f_, stiffness_);
+  add_scaled(values, mass_slots_, mass_coefficient_, system_.mass());
+  if (const SparseMatrix* g = system_.gyroscopic()) add_scaled(values, gyroscopic_slots_, gyroscopic_coefficient, *g);
+}
+
+void GeneralizedAlpha::factorize(double h) {
+  const bool gyroscopic = system_.gyroscopic() != nullptr;
+  if (analyzed_nonzeros_ != effective_.nonZeros()) {
+    if (gyroscopic) {
+      gyroscopic_solver_.analyzePattern(effective_);
+    } else {
+      symmetric_solver_.analyzePattern(effective_);
+    }
+    analyzed_nonzeros_ = effective_.nonZeros();
   }
   if (gyroscopic) {
-    gyroscopic_solver_.factorize(effective);
+    gyroscopic_solver_.factorize(effective_);
   } else {
-    symmetric_solver_.factorize(effective);
+    symmetric_solver_.factorize(effective_);
   }
   if ((gyroscopic ? gyroscopic_solver_.info() : symmetric_solver_.info()) != Eigen::Success) {
     std::ostringstream m;
@@ -84,13 +151,9 @@ NewtonReport GeneralizedAlpha::step(const State& c, double h, State& next) {
     const Vector inertia = (1.0 - alpha_m_) * next.a + alpha_m_ * c.a;
     const Vector velocity = (1.0 - alpha_f_) * next.v + alpha_f_ * c.v;
     Vector residual = m * (inertia + damping * velocity) + system_.force(q_f);
-    SparseMatrix effective = (1.0 - alpha_f_) * system_.stiffness(q_f);
-    effective += mass_coefficient_ * m;
-    if (const SparseMatrix* g = system_.gyroscopic()) {
-      residual += *g * velocity;
-      effective += ((1.0 - alpha_f_) * dv_dq) * *g;
-    }
-    factorize(effective, h);
+    if (const SparseMatrix* g = system_.gyroscopic()) residual += *g * velocity;
+    assemble_effective(q_f, (1.0 - alpha_f_) * dv_dq);
+    factorize(h);
     const Vector dq = solve(-residual);
     next.q += dq;
     const double scale = std::max(1.0, next.q.lpNorm<Eigen::Infinity>());

@@ -6,9 +6,12 @@
 // (rho_infinity = 1) would keep forever. Each step solves the balance at the intermediate times
 // t_{n+1-alpha_m}, t_{n+1-alpha_f} by Newton with the analytic tangent; the effective matrix
 // c M + c_v G + (1 - alpha_f) K has a fixed sparsity pattern, so its symbolic factorization is computed
-// once. It is symmetric (LDL^T) unless the system has gyroscopic forces G (then LU).
+// once, and it is assembled in place on that pattern (the union of those of K, M and G) with the same
+// operations as the sum of the three matrices, so the numbers do not depend on how it is stored. It is
+// symmetric (LDL^T) unless the system has gyroscopic forces G (then LU).
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
+#include <vector>
 
 #include "dynamics/MechanicalSystem.hpp"
 
@@ -51,7 +54,12 @@ class GeneralizedAlpha {
   Vector local_error(const State& current, const State& next, double h) const;
 
  private:
-  void factorize(const SparseMatrix& effective, double h);
+  // effective_ = (1 - alpha_f) K(q_f) + mass_coefficient_ M + gyroscopic_coefficient G.
+  void assemble_effective(const Vector& q_f, double gyroscopic_coefficient);
+  // The union pattern of K (as stiffness_ holds it), M and G, and where each of their entries sits in it.
+  void build_effective_pattern();
+  bool stiffness_pattern_changed() const;
+  void factorize(double h);
   Vector solve(const Vector& rhs) const;
 
   const MechanicalSystem& system_;
@@ -61,6 +69,11 @@ class GeneralizedAlpha {
   Eigen::SparseLU<SparseMatrix> gyroscopic_solver_;  // used when system_.gyroscopic() is set
   Eigen::Index analyzed_nonzeros_ = -1;
   double mass_coefficient_ = 0.0;  // c in the last Newton matrix c M + (1 - alpha_f) K
+  SparseMatrix stiffness_;         // K of the last iteration, its storage reused
+  SparseMatrix effective_;         // the Newton matrix on the union pattern
+  std::vector<int> stiffness_pattern_;  // stiffness_'s outer then inner indices, when the slots were made
+  // Position in effective_'s values of each stored entry of K, M and G, in their storage order.
+  std::vector<int> stiffness_slots_, mass_slots_, gyroscopic_slots_;
 };
 
 }  // namespace helicoseir::dynamics

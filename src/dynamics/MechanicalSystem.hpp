@@ -23,6 +23,9 @@ class MechanicalSystem {
   virtual const SparseMatrix* gyroscopic() const { return nullptr; }
   virtual Vector force(const Vector& q) const = 0;
   virtual SparseMatrix stiffness(const Vector& q) const = 0;
+  // The same into `out`; a system whose tangent keeps one pattern overrides it to reuse out's storage
+  // (the stepper assembles K in every Newton iteration).
+  virtual void stiffness_into(const Vector& q, SparseMatrix& out) const { out = stiffness(q); }
   virtual double potential_energy(const Vector& q) const = 0;
   // Weight of each coordinate in the step-size control's error norm (0: not watched); all 1 by default.
   // A model whose unresolved stiff content sits in known coordinates can leave them out.

@@ -27,6 +27,7 @@ class RotatingChain : public MechanicalSystem {
   const SparseMatrix* gyroscopic() const override { return gyroscopic_.nonZeros() > 0 ? &gyroscopic_ : nullptr; }
   Vector force(const Vector& q) const override { return model_.static_residual(q); }
   SparseMatrix stiffness(const Vector& q) const override { return model_.tangent_stiffness(q); }
+  void stiffness_into(const Vector& q, SparseMatrix& out) const override { model_.tangent_stiffness(q, out); }
   double potential_energy(const Vector& q) const override { return model_.potential_energy(q); }
   // Node positions only. The slopes r' carry the strain, and with it the axial vibrations of the almost
   // inextensible chain, orders of magnitude faster than the lateral motion and not meant to be resolved;
