@@ -41,7 +41,7 @@ double error_norm(const Vector& e, const Vector& q0, const Vector& q1, double rt
 }
 
 IntegrationStats integrate_fixed(GeneralizedAlpha& stepper, State& state, double t_end, long steps,
-                                 const Observer& observe) {
+                                 const Observer& observe, NewtonFailure on_failure) {
   IntegrationStats stats;
   if (observe) observe(state);
   const double t0 = state.t;
@@ -50,6 +50,11 @@ IntegrationStats integrate_fixed(GeneralizedAlpha& stepper, State& state, double
   for (long k = 1; k <= steps; ++k) {
     const NewtonReport r = stepper.step(state, h, next);
     stats.newton_iterations += r.iterations;
+    if (!r.converged && on_failure == NewtonFailure::Stop) {
+      ++stats.rejected_steps;
+      stats.completed = false;
+      return stats;
+    }
     if (!r.converged) fail("Newton did not converge at a fixed step", state, h, r, 0.0);
     next.t = t0 + static_cast<double>(k) * h;
     std::swap(state, next);

@@ -24,13 +24,18 @@ struct IntegrationStats {
   long newton_iterations = 0;  // over all attempts, one factorization each
   double smallest_step = std::numeric_limits<double>::infinity();
   double largest_step = 0.0;
+  bool completed = true;       // false: integrate_fixed stopped at a failed step (NewtonFailure::Stop)
 };
 
 using Observer = std::function<void(const State&)>;
 
-// Fixed step h = (t_end - t) / steps; throws ConvergenceError if Newton fails.
+// What integrate_fixed does when Newton fails at its step: throw ConvergenceError, or stop there, `state`
+// the last accepted one and the stats not completed, for the caller to go on another way.
+enum class NewtonFailure { Throw, Stop };
+
+// Fixed step h = (t_end - t) / steps.
 IntegrationStats integrate_fixed(GeneralizedAlpha& stepper, State& state, double t_end, long steps,
-                                 const Observer& observe = {});
+                                 const Observer& observe = {}, NewtonFailure on_failure = NewtonFailure::Throw);
 
 // Adaptive step on the weighted RMS of the local error; throws ConvergenceError when the step would
 // fall below min_step.

@@ -34,8 +34,9 @@ Vector prepare(const ChainSimulationOptions& o, SimulationRecord<Model, Sample>&
 // Integrates a prepared run from `state` to o.duration (integrate_run) into `record`: a sample every
 // o.sample_interval made by make_sample(const State&), the configuration of every stride-th of them (the work
 // estimate's), the statistics, and the timings: setup from setup_start to now, then the integration alone.
+// Returns integrate_run's handover time (NaN without one).
 template <class Model, class Sample, class MakeSample>
-void integrate_into(SimulationRecord<Model, Sample>& record, GeneralizedAlpha& stepper, State& state,
+double integrate_into(SimulationRecord<Model, Sample>& record, GeneralizedAlpha& stepper, State& state,
                     const ChainSimulationOptions& o, Clock::time_point setup_start, const MakeSample& make_sample,
                     const ProgressCallback& progress, long fixed_steps = 0) {
   record.setup_seconds = seconds_since(setup_start);
@@ -48,8 +49,10 @@ void integrate_into(SimulationRecord<Model, Sample>& record, GeneralizedAlpha& s
     record.samples.push_back(make_sample(s));
   });
   const Clock::time_point integration_start = Clock::now();
-  record.stats = integrate_run(stepper, state, o, work, std::ref(sampler), progress, fixed_steps);
+  const RunIntegration run = integrate_run(stepper, state, o, work, std::ref(sampler), progress, fixed_steps);
   record.wall_seconds = seconds_since(integration_start);
+  record.stats = run.stats;
+  return run.handover_time;
 }
 
 }  // namespace helicoseir::dynamics::recording

@@ -59,9 +59,9 @@ UnstableDirection lowest_mode(const SimulatedModel& model, const Vector& q) {
 
 }  // namespace
 
-IntegrationStats integrate_run(GeneralizedAlpha& stepper, State& state, const ChainSimulationOptions& o,
-                               const WorkEstimate& work, const Observer& sample, const ProgressCallback& progress,
-                               long fixed_steps) {
+RunIntegration integrate_run(GeneralizedAlpha& stepper, State& state, const ChainSimulationOptions& o,
+                             const WorkEstimate& work, const Observer& sample, const ProgressCallback& progress,
+                             long fixed_steps) {
   long steps = -1;  // the observer sees the start state first
   const Observer observe = [&](const State& s) {
     sample(s);
@@ -69,8 +69,28 @@ IntegrationStats integrate_run(GeneralizedAlpha& stepper, State& state, const Ch
     if (steps >= work.step_cap && s.t < o.duration) stop_at_step_cap(o, work, s.t);
     if (progress && steps % kProgressSteps == 0) progress(s.t, steps);
   };
-  return fixed_steps > 0 ? integrate_fixed(stepper, state, o.duration, fixed_steps, observe)
-                         : integrate_adaptive(stepper, state, o.duration, o.control, observe);
+  RunIntegration run;
+  if (fixed_steps <= 0) {
+    run.stats = integrate_adaptive(stepper, state, o.duration, o.control, observe);
+    return run;
+  }
+  run.stats = integrate_fixed(stepper, state, o.duration, fixed_steps, observe, NewtonFailure::Stop);
+  if (run.stats.completed) return run;
+  run.handover_time = state.t;
+  run.stats.completed = true;
+  GeneralizedAlpha dissipative(stepper.system(), o.stepper);
+  state = dissipative.initial_state(state.t, state.q, state.v);  // the acceleration of the equation of motion
+  bool start_seen = false;  // the observers had the start state already, as the last fixed step's end
+  const IntegrationStats rest = integrate_adaptive(dissipative, state, o.duration, o.control, [&](const State& s) {
+    if (start_seen) observe(s);
+    start_seen = true;
+  });
+  run.stats.steps += rest.steps;
+  run.stats.rejected_steps += rest.rejected_steps;
+  run.stats.newton_iterations += rest.newton_iterations;
+  run.stats.smallest_step = std::min(run.stats.smallest_step, rest.smallest_step);
+  run.stats.largest_step = std::max(run.stats.largest_step, rest.largest_step);
+  return run;
 }
 
 void validate(const ChainSimulationOptions& o) {

@@ -6,6 +6,7 @@
 // direction with its linear growth rate.
 #include <cstddef>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -152,9 +153,18 @@ StartForms start_forms(const Model& model, const ChainSimulationOptions& options
 // The integration of a run up to options.duration, shared by the planar and the spatial runs: adaptive
 // (options.control), or `fixed_steps` equal steps when that is positive; `sample` sees every accepted state;
 // ConvergenceError at the work estimate's step cap; `progress` every kProgressSteps steps.
-IntegrationStats integrate_run(GeneralizedAlpha& stepper, State& state, const ChainSimulationOptions& options,
-                               const WorkEstimate& work, const Observer& sample, const ProgressCallback& progress,
-                               long fixed_steps = 0);
+// The fixed steps are the midpoint rule's, for the slow motion near an equilibrium without numerical
+// dissipation. Where Newton fails at that step, the motion has left the linear regime for the nonlinear
+// whip of a runaway (form 2 at gamma = 0.1 1/s after 61 s, even with the step halved ten times): from the
+// last accepted state the run goes on with `stepper`'s system under options.stepper and options.control
+// (adaptive, dissipative, as the paper's runs), and handover_time says when.
+struct RunIntegration {
+  IntegrationStats stats;
+  double handover_time = std::numeric_limits<double>::quiet_NaN();  // NaN: no handover
+};
+RunIntegration integrate_run(GeneralizedAlpha& stepper, State& state, const ChainSimulationOptions& options,
+                             const WorkEstimate& work, const Observer& sample, const ProgressCallback& progress,
+                             long fixed_steps = 0);
 
 // Fit window of the measured growth rate, as fractions of l: from max(kGrowthFitLower, 5 |a(0)|) to
 // kGrowthFitUpper, where the motion is still linear.

@@ -205,8 +205,8 @@ SpatialSimulation simulate_in_space(const SpatialSimulationOptions& options, con
     const SpatialModel::Point end = model.free_end_position(s.q);
     return SpatialSample{s.t, total_energy(system, s), end[0], end[1], end[2], orbit_distance(model, s.q, q_eq) / l};
   };
-  recording::integrate_into(result, stepper, state, o, setup_start, make_sample, progress,
-                            midpoint ? midpoint_steps(options) : 0);
+  result.handover_time = recording::integrate_into(result, stepper, state, o, setup_start, make_sample, progress,
+                                                   midpoint ? midpoint_steps(options) : 0);
 
   const Vector aligned = free_end_aligned(model, state.q);
   result.final_mode = shape_mode(model, aligned);
@@ -217,7 +217,8 @@ SpatialSimulation simulate_in_space(const SpatialSimulationOptions& options, con
     distance.push_back(s.distance);
     result.max_out_of_plane = std::max(result.max_out_of_plane, std::abs(s.z_free));
     result.max_distance = std::max(result.max_distance, s.distance);
-    result.energy_drift = std::max(result.energy_drift, std::abs(s.energy - e0));
+    // The dissipative scheme after a handover removes energy by design too.
+    if (!(s.t > result.handover_time)) result.energy_drift = std::max(result.energy_drift, std::abs(s.energy - e0));
   }
   // Damping removes energy by design: the drift is a check of the undamped runs only.
   result.energy_drift = o.damping == 0.0 ? result.energy_drift / std::abs(e0) : std::numeric_limits<double>::quiet_NaN();

@@ -13,6 +13,7 @@
 // step by 9e-12). The paper's strongly damped runs keep the planar runs' adaptive, dissipative stepper,
 // which removes the unresolved axial vibrations of the stiff chain and takes small steps in the runaway.
 #include <cstddef>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -85,6 +86,9 @@ struct SpatialPrediction {
 // the axis and the free end.
 struct SpatialSimulation : SimulationRecord<SpatialModel, SpatialSample> {
   Scheme scheme = Scheme::Midpoint;  // the scheme used
+  // When a midpoint run handed over to generalized-alpha at the nonlinear runaway (integrate_run); NaN:
+  // it did not. The energy drift is measured before it.
+  double handover_time = std::numeric_limits<double>::quiet_NaN();
   double max_out_of_plane = 0.0;     // largest |z| of the free end over the samples
   double initial_distance = 0.0;     // distance of the start from the equilibrium orbit, / l
   double max_distance = 0.0;         // largest distance over the samples, / l

@@ -396,6 +396,7 @@ nlohmann::ordered_json spatial_summary(const dynamics::SpatialSimulationOptions&
   j["dimension"] = 3;
   j["start"] = start_name(options);
   j["scheme"] = r.scheme == dynamics::Scheme::Midpoint ? "midpoint" : "generalized_alpha";
+  j["handover_s"] = number_or_null(r.handover_time);
   j["final_mode"] = r.final_mode;
   j["y_free_final"] = round_significant(r.y_free_final);
   j["y_free_mode1"] = round_significant(r.y_free_mode1);

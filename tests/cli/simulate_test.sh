@@ -92,6 +92,9 @@ expect "3d: timing.json apart" grep -q '"real_time_factor"' "$work/space/timing.
 expect "3d: no timing in summary.json" test "$(grep -c seconds "$work/space/summary.json")" -eq 0
 check "3d undamped run again" 0 '"scheme": "midpoint"' -- simulate --omega 12 --mode 2 --no-gif --no-figures --quiet --out "$work/space_again" --time 1 --elements 8 --3d --damping 0 --perturb 1e-4 --out-of-plane
 expect "3d: identical runs, identical summary.json" cmp -s "$work/space/summary.json" "$work/space_again/summary.json"
+# A weakly damped runaway beyond the midpoint rule's reach hands over to generalized-alpha (exit 0, not 3).
+check "3d weakly damped runaway" 0 '"handover_s": 5.8' -- simulate --omega 12 --mode 2 --no-gif --no-figures --quiet --out "$work/space_whip" --time 15 --elements 8 --3d --damping 1 --perturb 1e-3 --out-of-plane
+expect "3d: no handover in the undamped run" grep -q '"handover_s": null' "$work/space/summary.json"
 expect "3d: history has z" grep -q '^t_s,x_free_m,y_free_m,z_free_m,radius_free_m,energy_J,distance$' "$work/space/history.csv"
 check "3d eigenvector start" 0 '"start": "eigenvector 1"' -- simulate --omega 12 --mode 2 --no-gif --no-figures --quiet --out "$work/space1" --time 0.5 --elements 8 --3d --damping 0 --perturb 1e-4
 expect "3d: trajectory has z" grep -q '^t_s,p_m,x_m,y_m,z_m$' "$work/space/trajectory.csv"

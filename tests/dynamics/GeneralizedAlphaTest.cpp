@@ -179,5 +179,23 @@ TEST(GeneralizedAlpha, ReportsConvergenceFailureWithADiagnosis) {
   }
 }
 
+// A failed fixed step either throws or, asked to stop, leaves the last accepted state and says so.
+TEST(GeneralizedAlpha, FixedStepsStopAtTheFirstFailedStepWhenAsked) {
+  const Pendulum system(1.0, 0.0);
+  GeneralizedAlpha stepper(system, {.rho_infinity = 1.0, .max_newton_iterations = 2});
+  // 1/64 s steps converge in two iterations near the bottom; the pendulum from 3 rad cannot at 1/4 s.
+  State s = stepper.initial_state(0.0, Vector::Constant(1, 0.1), Vector::Zero(1));
+  EXPECT_TRUE(integrate_fixed(stepper, s, 0.25, 16, {}, NewtonFailure::Stop).completed);
+  State far = stepper.initial_state(0.0, Vector::Constant(1, 3.0), Vector::Zero(1));
+  const IntegrationStats stopped = integrate_fixed(stepper, far, 1.0, 4, {}, NewtonFailure::Stop);
+  EXPECT_FALSE(stopped.completed);
+  EXPECT_EQ(stopped.steps, 0);
+  EXPECT_EQ(stopped.rejected_steps, 1);
+  EXPECT_EQ(far.t, 0.0);
+  EXPECT_EQ(far.q[0], 3.0);
+  State again = stepper.initial_state(0.0, Vector::Constant(1, 3.0), Vector::Zero(1));
+  EXPECT_THROW(integrate_fixed(stepper, again, 1.0, 4), ConvergenceError);
+}
+
 }  // namespace
 }  // namespace helicoseir::dynamics

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "ancf/StaticSolver.hpp"
@@ -114,6 +115,27 @@ TEST(SpatialSimulation, SmallDampingDrivesTheStabilizedFormAwayAtTheDampedRate) 
   ASSERT_TRUE(std::isfinite(r.growth_rate_predicted));
   ASSERT_TRUE(std::isfinite(r.growth_rate_measured));
   EXPECT_NEAR(r.growth_rate_measured, r.growth_rate_predicted, 0.1 * r.growth_rate_predicted);
+  EXPECT_TRUE(std::isnan(r.handover_time));  // 55 s end before the nonlinear runaway
+}
+
+// Beyond the linear regime the weakly damped drift becomes the runaway's whip, which the midpoint rule does
+// not follow (Newton fails at its step): the run hands over to the dissipative scheme and ends in the first
+// form (exit 0), not in a failure. A small case: 8 elements, gamma = 1 1/s (still midpoint), eps = 1e-3.
+TEST(SpatialSimulation, WeaklyDampedRunawayHandsOverAndReachesTheFirstForm) {
+  SpatialSimulationOptions o = spatial(12.0, 2, 1.0, 15.0, 1e-3);
+  o.run.elements = 8;
+  const SpatialSimulation r = simulate_in_space(o);
+  EXPECT_EQ(r.scheme, Scheme::Midpoint);
+  ASSERT_TRUE(std::isfinite(r.handover_time));
+  // The growth was measured on the midpoint part: the distance left the fit window before the handover.
+  const auto left = std::find_if(r.samples.begin(), r.samples.end(),
+                                 [&](const SpatialSample& s) { return s.distance > r.fit_upper; });
+  ASSERT_NE(left, r.samples.end());
+  EXPECT_LT(left->t, r.handover_time);
+  EXPECT_NEAR(r.growth_rate_measured, r.growth_rate_predicted, 0.1 * r.growth_rate_predicted);
+  EXPECT_EQ(r.final_mode, 1);
+  EXPECT_NEAR(r.y_free_final, r.y_free_mode1, 1e-4 * r.y_free_mode1);
+  EXPECT_NEAR(r.samples.back().t, 15.0, 1e-12);
 }
 
 // The paper's damping (10 1/s): forms 2 and 3 started at rest run away to the first form in space too.
