@@ -159,6 +159,31 @@ expect "lumped sweep report names the beads" grep -qF "400 beads (lumped chain)"
 limit=120 check "16-element sweep of modes 1-5 ends" 3 "did not converge \(mode 5 at alpha 55\.7381 55\.9701 56\.2072\)" -- \
   stability --3d --modes 1-5 --alpha-max 60 --elements 16 --quiet --no-figures --out "$work/coarse"
 
+# Near the branch points (1e-9 to 1e-3 relative above alpha_n, modes 1-3, both models): a verdict with the
+# negative counts of the mode, n - 1 in and n - 1 out of the plane, or exit 3 naming the mode and why;
+# never the vertical state's counts (0, 0) from Newton fallen off the branch. 1e-3 above is reached on the
+# ANCF cable (measured: its statics give up below 1e-7 for mode 1, 1e-6 for 2, 1e-5 for 3, where alpha's
+# rounding or the discrete branch point, up to 5e-7 relative off the continuum's, decide; mode 1's counts are
+# the vertical state's, its amplitude is checked by the statics).
+for n in 1 2 3; do
+  alpha_n=$("$bin" critical --modes 3 --json | jq -r ".[$((n - 1))].alpha")
+  for eps in 1e-9 1e-8 1e-7 1e-6 1e-5 1e-4 1e-3; do
+    for model in ancf lumped; do
+      alpha=$(awk -v a="$alpha_n" -v e="$eps" 'BEGIN { printf "%.17g", a * (1 + e) }')
+      "$bin" stability --3d --alpha "$alpha" --mode $n --model $model --json >"$work/near.json" 2>"$work/near.err"
+      code=$?
+      if [ $code -eq 0 ]; then
+        expect "mode $n, $eps above alpha_n, $model: the mode's counts" \
+          holds --argjson m $((n - 1)) '.negative_in_plane == $m and .negative_out_of_plane == $m' "$work/near.json"
+      else
+        expect "mode $n, $eps above alpha_n, $model: exit 3 naming the mode ($code)" \
+          test $code -eq 3 -a -n "$(grep -E "^helicoseir: .*mode $n" "$work/near.err")"
+      fi
+      [ "$eps" = 1e-3 ] && [ $model = ancf ] && expect "mode $n, 1e-3 above alpha_n: reached" test $code -eq 0
+    done
+  done
+done
+
 # Same inputs, same bytes.
 json --alpha 20 --mode 2 >"$work/again.json"
 expect "json byte-identical" cmp -s "$work/flutter.json" "$work/again.json"
