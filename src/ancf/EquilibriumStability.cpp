@@ -212,6 +212,43 @@ DiscreteOnset discrete_onset(const Model& model, const shooting::Equilibrium& e,
   return {true, discrete, std::sqrt((e.alpha - discrete) / (e.alpha - critical))};
 }
 
+// The amplitude-constrained statics at free-end radius y from q. Farther from the branch point the bordered
+// Newton can diverge from the rescaled seed (mode 5 at alpha 55.9039 on 64 elements, 3e-3 above alpha_5,
+// jumped to alpha 5.8) while it converges at a fifth of the amplitude: the branch is regular in y, so the
+// target is then reached by continuation in y from the largest fraction f = 2^-k (k <= 6) that converges.
+// Each attempt at a fraction f starts at the alpha the onset law alpha = a + k y^2 gives it (through the
+// branch point `discrete` and the target), from the last point rescaled radially; the step in f doubles
+// after a success and halves after a failure (down to 1e-3). Returns the last attempt's outcome.
+template <DiscreteChainModel Model>
+AmplitudeSolution continue_in_amplitude(const Model& model, const Eigen::VectorXd& q, double y, double discrete,
+                                        const StaticOptions& statics) {
+  const double alpha = model.chain().alpha();
+  const auto attempt = [&](const Eigen::VectorXd& from, double from_fraction, double fraction) {
+    return solve_static_at_amplitude(model_at(model, discrete + (alpha - discrete) * fraction * fraction),
+                                     model.radially_scaled(from, fraction / from_fraction), fraction * y, statics);
+  };
+  AmplitudeSolution last = solve_static_at_amplitude(model, q, y, statics);
+  double reached = 1.0;
+  for (int halvings = 0; !last.converged() && halvings < 6; ++halvings) {
+    reached *= 0.5;
+    last = attempt(q, 1.0, reached);
+  }
+  if (!last.converged()) return last;
+  double step = reached;
+  while (reached < 1.0) {
+    const double next = std::min(1.0, reached + step);
+    AmplitudeSolution trial = attempt(last.q, reached, next);
+    if (trial.converged()) {
+      last = std::move(trial);
+      reached = next;
+      step *= 2.0;
+    } else if ((step *= 0.5) < 1e-3) {
+      return trial;
+    }
+  }
+  return last;
+}
+
 // Near alpha_n^h, Newton at fixed alpha falls onto the vertical state from any start off the discrete
 // branch. The branch is regular in its amplitude, so the start is found there: the statics with y_free
 // fixed give the alpha of that amplitude, and the amplitude is corrected by the onset law
@@ -225,7 +262,7 @@ Eigen::VectorXd onset_start(const Model& model, const shooting::Equilibrium& e,
   double y = expected_y_free;
   double previous_y2 = 0.0, previous_alpha = discrete;
   for (int correction = 0; correction < 12; ++correction) {
-    const AmplitudeSolution branch = solve_static_at_amplitude(model, q, y, options.statics);
+    const AmplitudeSolution branch = continue_in_amplitude(model, q, y, discrete, options.statics);
     if (!branch.converged()) break;
     q = branch.q;
     if (std::abs(branch.alpha - alpha) <= 1e-12 * alpha) return q;
@@ -242,7 +279,7 @@ Eigen::VectorXd onset_start(const Model& model, const shooting::Equilibrium& e,
   std::ostringstream msg;
   msg.precision(6);
   msg << "the ANCF statics found no point of the discrete mode-" << e.mode << " branch at alpha = " << alpha
-      << " (its branch point alpha^h = " << discrete << "): the amplitude-constrained Newton did not converge";
+      << " (its branch point alpha^h = " << discrete << "): the amplitude-constrained Newton did not converge.";
   throw ConvergenceError(msg.str());
 }
 

@@ -266,6 +266,20 @@ TEST(Stability, JustAboveEachBranchPointTheDiscreteBranchIsFound) {
   }
 }
 
+// 3e-3 above alpha_5 on 64 elements the amplitude-constrained Newton diverged from the rescaled seed (to
+// alpha 5.8): the point was refused (exit 3), and so was the continuation along the branch behind it. It
+// is reached by continuation in the amplitude, and must be mode 5's: 4 unstable directions (Spectra and
+// the LDL^T inertia), 4 sign changes, and the continuum's free-end radius (an independent shooting solve)
+// to 1e-3 (the mesh and the shifted branch point give 5e-4 here).
+TEST(Stability, AFewThousandthsAboveAlpha5ThePointIsReachedInAmplitude) {
+  const shooting::Equilibrium e = shooting::ShootingSolver().solve(55.9039, 5);
+  const EquilibriumStability r = analyze_mode(55.9039, 5, options_with(64));
+  EXPECT_EQ(r.modal.unstable_count, 4);
+  EXPECT_EQ(r.modal.inertia_unstable, 4);
+  EXPECT_EQ(r.interior_sign_changes, 4);
+  EXPECT_NEAR(r.y_free, e.y_free, 1e-3 * std::abs(e.y_free));
+}
+
 TEST(Stability, DiscreteBranchPointConvergesToTheBesselValue) {
   // alpha_n^h - alpha_n = m(h) - c / EA: the stretched chain is longer by O(1 / EA), which lowers alpha_n,
   // and a coarse mesh raises it (Ritz values converge from above). The differences between EAs cancel the
