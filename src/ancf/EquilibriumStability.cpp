@@ -249,6 +249,26 @@ AmplitudeSolution continue_in_amplitude(const Model& model, const Eigen::VectorX
   return last;
 }
 
+// The largest turn of the continuum tangent within one element, in radians.
+double turn_per_element(const shooting::Equilibrium& e, int elements) {
+  double rate = 0.0;
+  for (std::size_t i = 1; i < e.shape.size(); ++i) {
+    rate = std::max(rate, std::abs(e.shape[i].phi - e.shape[i - 1].phi) / (e.shape[i].s - e.shape[i - 1].s));
+  }
+  return rate / elements;
+}
+
+// What the user can change: only a mesh that cannot follow the shape is worth naming.
+std::string statics_advice(const shooting::Equilibrium& e, int elements) {
+  const double turn = turn_per_element(e, elements);
+  if (turn > 0.25) {
+    return " The shape turns by up to " + format_number(turn, 2) + " rad within one of the " +
+           std::to_string(elements) + " elements: more elements (--elements) let the mesh follow it.";
+  }
+  return " The mesh follows the shape (at most " + format_number(turn, 2) +
+         " rad per element); this point is beyond what the statics solver reaches.";
+}
+
 // Near alpha_n^h, Newton at fixed alpha falls onto the vertical state from any start off the discrete
 // branch. The branch is regular in its amplitude, so the start is found there: the statics with y_free
 // fixed give the alpha of that amplitude, and the amplitude is corrected by the onset law
@@ -280,7 +300,7 @@ Eigen::VectorXd onset_start(const Model& model, const shooting::Equilibrium& e,
   msg.precision(6);
   msg << "the statics of the " << Model::kName << " found no point of the discrete mode-" << e.mode << " branch at alpha = " << alpha
       << " (its branch point alpha^h = " << discrete << "): the amplitude-constrained Newton did not converge.";
-  throw ConvergenceError(msg.str());
+  throw ConvergenceError(msg.str() + statics_advice(e, model.elements()));
 }
 
 }  // namespace
@@ -296,26 +316,6 @@ double discrete_branch_point(const Model& model, int mode, const AnalysisOptions
 }
 
 namespace {
-
-// The largest turn of the continuum tangent within one element, in radians.
-double turn_per_element(const shooting::Equilibrium& e, int elements) {
-  double rate = 0.0;
-  for (std::size_t i = 1; i < e.shape.size(); ++i) {
-    rate = std::max(rate, std::abs(e.shape[i].phi - e.shape[i - 1].phi) / (e.shape[i].s - e.shape[i - 1].s));
-  }
-  return rate / elements;
-}
-
-// What the user can change: only a mesh that cannot follow the shape is worth naming.
-std::string statics_advice(const shooting::Equilibrium& e, int elements) {
-  const double turn = turn_per_element(e, elements);
-  if (turn > 0.25) {
-    return " The shape turns by up to " + format_number(turn, 2) + " rad within one of the " +
-           std::to_string(elements) + " elements: more elements (--elements) let the mesh follow it.";
-  }
-  return " The mesh follows the shape (at most " + format_number(turn, 2) +
-         " rad per element); this point is beyond what the statics solver reaches.";
-}
 
 void warn_if_onset_shifted(EquilibriumStability& out, double discrete_branch_point, const char* model_name) {
   if (std::abs(out.y_free - out.y_free_shooting) <= 1e-3 * std::abs(out.y_free_shooting)) return;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "common/Errors.hpp"
+#include "common/Format.hpp"
 #include "common/Limits.hpp"
 #include "lumped/LumpedChainModel.hpp"
 #include "shooting/ContinuumReference.hpp"
@@ -178,6 +179,19 @@ EquilibriumStability analyze_mode(double alpha, int mode, const AnalysisOptions&
   return analyze_mode(make_model<Dim>(alpha, options), alpha, mode, options);
 }
 
+namespace {
+
+// How the internal continuation of analyze_mode ended: a failure at alpha itself repeats the direct
+// attempt's reason, which the message already gives.
+std::string continuation_failure(const BranchStability& branch, double alpha) {
+  if (branch.failures.empty()) return "no point converged.";
+  const SweepFailure& last = branch.failures.back();
+  if (std::abs(last.alpha - alpha) <= 1e-14 * alpha) return "it failed at alpha itself as well, the same way.";
+  return "it failed at alpha = " + format_number(last.alpha, 6) + ": " + last.reason;
+}
+
+}  // namespace
+
 template <DiscreteChainModel Model>
 EquilibriumStability analyze_mode(const Model& reference, double alpha, int mode, const AnalysisOptions& options) {
   const Model model = model_at(reference, alpha);
@@ -199,9 +213,8 @@ EquilibriumStability analyze_mode(const Model& reference, double alpha, int mode
       return branch.points.back();
     }
     throw ConvergenceError(std::string(direct.what()) + " Continued along the branch from alpha_" +
-                           std::to_string(mode) + " in " + std::to_string(kContinuationPoints) +
-                           " steps, it failed at the last one too: " +
-                           (branch.failures.empty() ? std::string("no point converged") : branch.failures.back().reason));
+                           std::to_string(mode) + " in " + std::to_string(kContinuationPoints) + " steps, " +
+                           continuation_failure(branch, alpha));
   }
 }
 
