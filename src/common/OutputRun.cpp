@@ -30,6 +30,9 @@ bool is_file_at(int fd, const fs::path& path) {
 }  // namespace
 
 FolderLock::FolderLock(const fs::path& dir) {
+  // The lock file is tracked only once it is ours: a signal before that is held back, or it would find the
+  // file created and not tracked, and leave it behind.
+  const SignalHold hold;
   const fs::path path = dir / kLockName;
   for (;;) {
     // Close-on-exec: gnuplot children must not hold the lock after the run.

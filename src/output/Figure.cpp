@@ -64,17 +64,21 @@ class ScriptFolder {
   const fs::path& path() const { return folder_.path(); }
 
  private:
+  // Each name is tracked before it is created: a signal in between must find it to remove it (an untracked
+  // link would also keep the folder from being removed).
   static TrackedFile make_folder(const fs::path& dir) {
-    const fs::path folder = temporary_sibling(dir / "gnuplot");
+    TrackedFile folder(temporary_sibling(dir / "gnuplot"));
     std::error_code ec;
-    fs::create_directory(folder, ec);  // a failure shows as figures not drawn: nothing to load
-    return TrackedFile(folder);
+    fs::create_directory(folder.path(), ec);  // a failure shows as figures not drawn: nothing to load
+    return folder;
   }
   void link(const fs::path& file) {
-    const fs::path name = folder_.path() / file.filename();
+    const TrackedFile& name = links_.emplace_back(folder_.path() / file.filename());
     std::error_code ec;
-    fs::create_symlink(fs::absolute(current_content(file)), name, ec);
-    if (!ec) links_.emplace_back(name);
+    fs::create_symlink(fs::absolute(current_content(file)), name.path(), ec);
+    if (!ec) return;
+    links_.back().disown();  // not ours to remove: the name may be an earlier link to the same file
+    links_.pop_back();
   }
 
   TrackedFile folder_;              // removed after the links in it
