@@ -1,6 +1,7 @@
 // `helicoseir compare --data FILE.csv`: the model against published or measured points (format in
 // compare/DataFile.hpp): residuals.csv and the diagram with the data overlaid (report/ComparisonReport.hpp).
 #include <iostream>
+#include <optional>
 #include <string>
 
 #include "cli/Commands.hpp"
@@ -13,23 +14,23 @@ namespace helicoseir::cli {
 namespace {
 
 struct CompareOptions {
-  std::string data;
+  std::optional<std::string> data;  // none: the shipped example (compiled in)
   std::string out = ".";
   bool log_alpha = false;
   bool quiet = false;
 };
 
 int run_compare(const CompareOptions& o) {
-  const std::vector<compare::DataPoint> data = report::read_checked_data(o.data);
+  const report::ComparisonData data = report::comparison_data(o.data);
   ensure_writable_directory(o.out);
   OutputRun outputs(o.out);
   const Progress progress(o.quiet);
-  const compare::Comparison c = compare::compare(data, o.data, [&](const std::string& m) { progress.update(m); });
+  const compare::Comparison c = compare::compare(data.points, data.name, [&](const std::string& m) { progress.update(m); });
   progress.update("writing figures");
   report::write_comparison(o.out, c, o.log_alpha);
   outputs.commit();
   progress.finish();
-  std::cout << report::comparison_summary(c, o.data, o.out);
+  std::cout << report::comparison_summary(c, data.name, o.out);
   return 0;
 }
 
@@ -42,8 +43,8 @@ void register_compare(CLI::App& app, Action& action) {
                                  "diagram with the data overlaid");
   cmd->add_option("--data", options->data,
                   "CSV with header source,mode,alpha,quantity,value[,uncertainty]; quantity one of tau_free, "
-                  "y_free, x_free, t_top, phi_top_deg, top_tension (at alpha) or alpha_critical (alpha empty)")
-      ->required();
+                  "y_free, x_free, t_top, phi_top_deg, top_tension (at alpha) or alpha_critical (alpha empty) "
+                  "(default: the shipped example-comparison.csv, compiled into the binary)");
   cmd->add_option("--out", options->out, "output folder, created if needed (default: the current folder)");
   cmd->add_flag("--log-alpha", options->log_alpha, "logarithmic alpha axis in comparison.png/.svg");
   cmd->add_flag("--quiet", options->quiet, "no progress on stderr");

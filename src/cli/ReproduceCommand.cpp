@@ -5,7 +5,6 @@
 #include <string>
 
 #include "cli/Commands.hpp"
-#include "report/ExampleData.hpp"
 #include "common/AtomicFile.hpp"
 #include "common/Format.hpp"
 #include "common/Progress.hpp"
@@ -23,12 +22,11 @@ struct ReproduceOptions {
   bool quiet = false;
 };
 
-// The comparison data, read and checked before any work (InputError naming the file and the line): the
-// file given with --data, or the shipped example compiled into the binary.
+// The comparison data, read and checked before any work (InputError naming the file and the line).
 void set_comparison_data(const ReproduceOptions& o, report::ReproductionSettings& settings) {
-  settings.comparison_name = o.data.value_or(std::string(report::kExampleComparisonName));
-  settings.comparison_data = o.data ? report::read_checked_data(*o.data)
-                                    : report::parse_checked_data(report::example_comparison_data(), settings.comparison_name);
+  report::ComparisonData data = report::comparison_data(o.data);
+  settings.comparison_name = std::move(data.name);
+  settings.comparison_data = std::move(data.points);
 }
 
 int run_reproduce(const ReproduceOptions& o) {

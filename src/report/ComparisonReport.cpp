@@ -6,6 +6,7 @@
 #include "common/AtomicFile.hpp"
 #include "common/Format.hpp"
 #include "report/DiagramReport.hpp"
+#include "report/ExampleData.hpp"
 
 namespace helicoseir::report {
 
@@ -66,6 +67,12 @@ std::vector<compare::DataPoint> read_checked_data(const std::string& path) {
 
 std::vector<compare::DataPoint> parse_checked_data(std::string_view text, const std::string& name) {
   return checked(compare::parse_data(text, name), name);
+}
+
+ComparisonData comparison_data(const std::optional<std::string>& path) {
+  if (path) return {*path, read_checked_data(*path)};
+  const std::string name(kExampleComparisonName);
+  return {name, parse_checked_data(example_comparison_data(), name)};
 }
 
 bool write_comparison(const std::filesystem::path& dir, const compare::Comparison& c, bool log_alpha) {

@@ -2,6 +2,7 @@
 // The comparison with data as files: residuals.csv and the diagram with the data drawn over it
 // (comparison.png/.svg, data in comparison_points.csv), and the one-line summary.
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -17,6 +18,14 @@ namespace helicoseir::report {
 std::vector<compare::DataPoint> read_checked_data(const std::string& path);
 // The same for data held in memory (the example compiled into the binary); `name` stands for the file.
 std::vector<compare::DataPoint> parse_checked_data(std::string_view text, const std::string& name);
+
+// The data of `--data FILE`, or without it the shipped example compiled into the binary (so that the
+// installed tool finds it from any folder), read and checked as above; `name` is the file's, or the example's.
+struct ComparisonData {
+  std::string name;
+  std::vector<compare::DataPoint> points;
+};
+ComparisonData comparison_data(const std::optional<std::string>& path);
 
 // residuals.csv and the comparison figure rendered into `dir`; true when the figure was drawn.
 bool write_comparison(const std::filesystem::path& dir, const compare::Comparison& c, bool log_alpha);

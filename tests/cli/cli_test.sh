@@ -124,7 +124,13 @@ check "stability point and sweep" 2 "--mode excludes --modes" -- stability --mod
 check "stability sweep ignores alpha" 2 "--alpha excludes --modes" -- stability --modes 1 --alpha 5
 check "stability point ignores out" 2 "excludes --out" -- stability --mode 1 --alpha 5 --out "$work/x"
 check "stability sweep ignores json" 2 "--modes excludes --json" -- stability --modes 1 --json
-check "compare no data" 2 "--data is required" -- compare
+# Without --data: the shipped example, compiled in, from any folder; the same residuals as the repository's file.
+example_csv="$(cd "$(dirname "$0")/../.." && pwd)/analysis/data/example-comparison.csv"
+(cd / && "$bin" compare --out "$work/cmp-default" --quiet >"$work/cmp-default.out" 2>&1)
+expect "compare without --data from / exits 0" test $? -eq 0
+expect "compare without --data names the example" grep -q "example-comparison.csv" "$work/cmp-default.out"
+"$bin" compare --data "$example_csv" --out "$work/cmp-file" --quiet >/dev/null 2>&1
+expect "compare without --data: the example's residuals" cmp -s "$work/cmp-default/residuals.csv" "$work/cmp-file/residuals.csv"
 check "compare missing data" 2 "cannot read the data file '$work/none.csv'" -- compare --data "$work/none.csv" --out "$work/c"
 check "compare data is a folder" 2 "cannot read the data file" -- compare --data "$work" --out "$work/c"
 printf 'source,mode,alpha,quantity,value\ntest,1,5,y_free,0.8\ntest,1,abc,y_free,0.8\n' >"$work/bad.csv"
