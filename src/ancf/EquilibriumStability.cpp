@@ -278,7 +278,12 @@ template <DiscreteChainModel Model>
 Eigen::VectorXd onset_start(const Model& model, const shooting::Equilibrium& e,
                             const AnalysisOptions& options, double discrete, double expected_y_free) {
   const double alpha = model.chain().alpha();
-  Eigen::VectorXd q = model.radially_scaled(model.from_equilibrium(e), expected_y_free / e.y_free);
+  // Scaled from the start's own radius, not the continuum's: a start that is already the discrete
+  // equilibrium (the lumped chain's, hung from its free end) has the discrete amplitude, and scaling it by the
+  // continuum's ratio again would stretch its stiff springs (mode 4 at alpha 35.0099 on 400 beads jumped to
+  // alpha 7.6).
+  const Eigen::VectorXd seeded = model.from_equilibrium(e);
+  Eigen::VectorXd q = model.radially_scaled(seeded, expected_y_free / model.free_end_position(seeded)[1]);
   double y = expected_y_free;
   double previous_y2 = 0.0, previous_alpha = discrete;
   for (int correction = 0; correction < 12; ++correction) {

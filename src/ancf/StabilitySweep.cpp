@@ -181,12 +181,16 @@ EquilibriumStability analyze_mode(double alpha, int mode, const AnalysisOptions&
 
 namespace {
 
+// Whether a point of the internal continuation is at alpha itself: its model's alpha is omega^2 with
+// omega = sqrt(alpha), which may differ from alpha in the last bits.
+bool at_same_alpha(double point_alpha, double alpha) { return std::abs(point_alpha - alpha) <= 1e-14 * alpha; }
+
 // How the internal continuation of analyze_mode ended: a failure at alpha itself repeats the direct
 // attempt's reason, which the message already gives.
 std::string continuation_failure(const BranchStability& branch, double alpha) {
   if (branch.failures.empty()) return "no point converged.";
   const SweepFailure& last = branch.failures.back();
-  if (std::abs(last.alpha - alpha) <= 1e-14 * alpha) return "it failed at alpha itself as well, the same way.";
+  if (at_same_alpha(last.alpha, alpha)) return "it failed at alpha itself as well, the same way.";
   return "it failed at alpha = " + format_number(last.alpha, 6) + ": " + last.reason;
 }
 
@@ -208,8 +212,7 @@ EquilibriumStability analyze_mode(const Model& reference, double alpha, int mode
     along.points = kContinuationPoints;
     along.analysis = options;
     const BranchStability branch = sweep_stability(reference, along).front();
-    // The last sweep point is at alpha exactly; its model's alpha is omega^2 with omega = sqrt(alpha).
-    if (!branch.points.empty() && std::abs(branch.points.back().alpha - alpha) <= 1e-14 * alpha) {
+    if (!branch.points.empty() && at_same_alpha(branch.points.back().alpha, alpha)) {
       return branch.points.back();
     }
     throw ConvergenceError(std::string(direct.what()) + " Continued along the branch from alpha_" +

@@ -35,7 +35,31 @@ struct NewtonOutcome {
   bool converged() const { return failure == NewtonFailure::None; }
 };
 
-// Newton from q (updated in place) with backtracking on |r|_2.
+template <DiscreteChainModel Model>
+NewtonOutcome newton(const Model& model, Eigen::VectorXd& q, const StaticOptions& options);
+
+// The floor bounds incoherent round-off, but a start that is the equilibrium of a nearby alpha is off
+// coherently, along the soft lateral modes: on 400 beads it passes the floor for a change of alpha up to
+// 5e-3 (the bead loads move by mu h y per unit of alpha) and would be returned unchanged. The Newton step dq
+// from such a start removes that error (mode 4 at alpha 48.72 from 48.725's: 3.7e-5 to 1.1e-8), but the
+// stiff springs' second-order stretch raises the residual (to 3.6e-3), which a line search refuses: the
+// full step is taken and Newton goes on from it; when that fails, the start stands.
+template <DiscreteChainModel Model>
+NewtonOutcome forced_step(const Model& model, Eigen::VectorXd& q, const Eigen::VectorXd& dq,
+                          const StaticOptions& options, NewtonOutcome start) {
+  Eigen::VectorXd stepped = q - dq;
+  StaticOptions rest = options;
+  rest.min_iterations = 0;
+  rest.max_iterations = options.max_iterations - start.iterations;
+  NewtonOutcome after = newton(model, stepped, rest);
+  start.failure = NewtonFailure::None;
+  if (!after.converged()) return start;
+  q = std::move(stepped);
+  after.iterations += start.iterations;
+  return after;
+}
+
+// Newton from q (updated in place) with backtracking on |r|_2; at least options.min_iterations steps.
 template <DiscreteChainModel Model>
 NewtonOutcome newton(const Model& model, Eigen::VectorXd& q, const StaticOptions& options) {
   const double scale = force_scale(model.chain());
@@ -50,7 +74,8 @@ NewtonOutcome newton(const Model& model, Eigen::VectorXd& q, const StaticOptions
       out.failure = NewtonFailure::ResidualNotFinite;
       return out;
     }
-    if (out.residual <= tolerance) {
+    const bool within = out.residual <= tolerance;
+    if (within && out.iterations >= options.min_iterations) {
       out.failure = NewtonFailure::None;
       return out;
     }
@@ -63,6 +88,7 @@ NewtonOutcome newton(const Model& model, Eigen::VectorXd& q, const StaticOptions
       return out;
     }
     const Eigen::VectorXd dq = ldlt.solve(r);
+    if (within) return forced_step(model, q, dq, options, out);
     const double norm0 = r.norm();
     double t = 1.0;
     Eigen::VectorXd trial = q - dq;

@@ -12,6 +12,7 @@ struct StaticOptions {
   double tolerance = 1e-10;         // on |residual|_inf / (mu l (g + omega^2 l)) ...
   double round_off_factor = 10.0;   // ... but never below this * machine epsilon * EA * elements / (mu l (g + omega^2 l))
   int max_iterations = 60;          // Newton iterations per continuation stage
+  int min_iterations = 1;           // taken even from a start within the tolerance (see newton in the .cpp)
   int direct_iterations = 40;       // before Newton at the target EA gives way to the continuation (near a
                                     // branch point it converges, but slowly at first: 27 for mode 5 at 55.82)
   double initial_strain = 1e-2;     // the continuation starts where mu l (g + omega^2 l) / EA is this,

@@ -89,11 +89,11 @@ class BranchSweep {
   BranchSweep(int mode, const GyroscopicSweepOptions& options)
       : mode_(mode), options_(options), solver_(options.analysis.shooting) {
     branch_.mode = mode;
-    branch_.alpha_start = mode == 0 ? 0.0 : shooting::ContinuumReference().critical_alpha(mode);
   }
 
   GyroscopicBranch run() {
     if (mode_ > 0 && !shooting::ContinuumReference().mode_exists(mode_, options_.alpha_max)) return finish();
+    branch_.alpha_start = mode_ == 0 ? 0.0 : branch_start();
     sample_uniformly();
     if (entries_.empty()) return finish();
     sample_near_the_branch_point();
@@ -121,9 +121,17 @@ class BranchSweep {
     for (const ancf::EquilibriumStability& p : sweep.points) add_planar(p);
   }
 
+  // Where the model's mode-n branch starts: at its own branch point alpha_n^h (ancf::discrete_branch_point,
+  // off the continuum alpha_n by the mesh and EA: 400 beads put mode 4's at 34.7432, 0.0169 below alpha_4,
+  // the ANCF cable's lie above it), but not below alpha_n, where the statics have no continuum seed.
+  double branch_start() {
+    const double critical = shooting::ContinuumReference().critical_alpha(mode_);
+    return std::max(critical, ancf::discrete_branch_point(planar_at(critical), mode_, options_.analysis));
+  }
+
   // The uniform samples start a step above alpha_n, and the refinement works between samples: a window
   // between the branch point and the first sample would be missed. One state half the narrowest window
-  // above alpha_n lies inside any window that wide opening at the branch point, and the refinement between
+  // above the branch's start lies inside any window that wide opening there, and the refinement between
   // it and the first sample watches the rest.
   void sample_near_the_branch_point() {
     if (mode_ == 0) return;

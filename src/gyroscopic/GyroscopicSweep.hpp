@@ -68,7 +68,7 @@ struct BranchFailure {
 
 struct GyroscopicBranch {
   int mode = 0;
-  double alpha_start = 0.0;                 // alpha_n (0 for the vertical state)
+  double alpha_start = 0.0;                 // max(alpha_n, the model's alpha_n^h) (0 for the vertical state)
   BranchStatus status = BranchStatus::Converged;  // Failed when any state failed (see failures)
   std::vector<GyroscopicSample> samples;    // ascending alpha: the uniform ones, the refinements, the edges' states
   std::vector<BranchFailure> failures;

@@ -155,8 +155,9 @@ expect "lumped sweep report names the beads" grep -qF "400 beads (lumped chain)"
 
 # A coarse mesh ends (a 16-element sweep of modes 1-5 was reported to hang; measured: 19 s on one thread to
 # alpha 60, 43 s to alpha 200): within 120 s, exit 3 naming the states whose statics fail (mode 5 near
-# alpha 56, whose turns 16 elements cannot follow, and next to alpha_5).
-limit=120 check "16-element sweep of modes 1-5 ends" 3 "did not converge \(mode 5 at alpha 55\.7381 55\.9701 56\.2072\)" -- \
+# alpha 56, whose turns 16 elements cannot follow; the state next to the branch point is reached since it
+# is placed above the mesh's own alpha_5^h, 6e-3 above alpha_5).
+limit=120 check "16-element sweep of modes 1-5 ends" 3 "did not converge \(mode 5 at alpha 55\.9701 56\.2072\)" -- \
   stability --3d --modes 1-5 --alpha-max 60 --elements 16 --quiet --no-figures --out "$work/coarse"
 
 # Near the branch points (1e-9 to 1e-3 relative above alpha_n, modes 1-3, both models): a verdict with the

@@ -7,6 +7,8 @@
 
 #include "common/Errors.hpp"
 #include "gyroscopic/GyroscopicSweep.hpp"
+#include "linear/BesselLinearization.hpp"
+#include "lumped/ModelKind.hpp"
 
 namespace helicoseir::gyroscopic {
 namespace {
@@ -113,6 +115,52 @@ TEST(GyroscopicSweep, SamplesNextToTheBranchPoint) {
     ASSERT_FALSE(b.samples.empty()) << b.mode;
     EXPECT_EQ(b.status, BranchStatus::Converged) << b.mode;
     EXPECT_NEAR(b.samples.front().alpha, b.alpha_start + 0.5 * o.narrowest_window, 1e-12 * b.alpha_start) << b.mode;
+  }
+}
+
+// The branch starts at the model's own branch point where that lies above alpha_n (the ANCF cable's, by
+// 3.2e-5 for mode 4 on 64 elements), and at alpha_n where it lies below (the lumped chain's: 0.0169 on 400
+// beads), the sample next to it half the narrowest window above.
+TEST(GyroscopicSweep, TheBranchStartsAtTheModelsOwnBranchPoint) {
+  GyroscopicSweepOptions o = sweep_of({4}, 35.5);
+  const GyroscopicBranch ancf = run(o).branches.front();
+  const double critical = linear::critical_alpha(4);
+  EXPECT_NEAR(ancf.alpha_start - critical, 3.2e-5, 2e-6);
+  o.model = lumped::ModelKind::Lumped;
+  o.analysis.elements = 400;
+  const GyroscopicBranch beads = run(o).branches.front();
+  EXPECT_EQ(beads.alpha_start, critical);
+  for (const GyroscopicBranch& b : {ancf, beads}) {
+    EXPECT_EQ(b.status, BranchStatus::Converged);
+    EXPECT_NEAR(b.samples.front().alpha, b.alpha_start + 0.5 * o.narrowest_window, 1e-12 * critical);
+  }
+}
+
+// The lumped chain's sweep of modes 4 and 5 to alpha = 60 converges at every state and finds the ANCF
+// cable's windows at least 0.01 wide, edges within issue 12's 1e-2 (measured up to 3.3e-3). On 800 beads:
+// on 400 the chain's own branch points lie 0.017 (mode 4) and 0.056 (mode 5) below alpha_n, and its mode 5
+// starts in a window [55.738, 55.822] that 800 and 1600 beads and the ANCF cable do not have.
+TEST(GyroscopicSweep, TheLumpedChainFindsTheAncfWindowsOfModesFourAndFive) {
+  const auto wide = [](const GyroscopicSweep& s) {
+    std::vector<FlutterWindow> out;
+    for (const FlutterWindow& w : s.windows()) {
+      if (w.alpha_end - w.alpha_start >= 0.01) out.push_back(w);
+    }
+    return out;
+  };
+  GyroscopicSweepOptions o = sweep_of({4, 5}, 60.0);
+  const std::vector<FlutterWindow> ancf = wide(run(o));
+  o.model = lumped::ModelKind::Lumped;
+  o.analysis.elements = 800;
+  const GyroscopicSweep beads = run(o);
+  for (const GyroscopicBranch& b : beads.branches) EXPECT_EQ(b.status, BranchStatus::Converged) << b.mode;
+  const std::vector<FlutterWindow> lumped = wide(beads);
+  ASSERT_EQ(lumped.size(), ancf.size());
+  ASSERT_EQ(ancf.size(), 2u);
+  for (std::size_t k = 0; k < ancf.size(); ++k) {
+    EXPECT_EQ(lumped[k].mode, ancf[k].mode);
+    EXPECT_NEAR(lumped[k].alpha_start, ancf[k].alpha_start, 1e-2) << k;
+    EXPECT_NEAR(lumped[k].alpha_end, ancf[k].alpha_end, 1e-2) << k;
   }
 }
 

@@ -15,6 +15,7 @@
 #include <Eigen/Geometry>
 
 #include "ancf/DiscreteModel.hpp"
+#include "ancf/EquilibriumStability.hpp"
 #include "ancf/ModalStability.hpp"
 #include "ancf/StaticSolver.hpp"
 #include "common/Errors.hpp"
@@ -156,7 +157,8 @@ TYPED_TEST(LumpedModel, UndampedDynamicsConserveTheRotatingFrameEnergy) {
 }
 
 // The start from a continuum equilibrium is the discrete equilibrium itself (hung from the free end at the
-// secant's radius): the statics accept it without a Newton step, on coarse and fine chains, for modes 1-4.
+// secant's radius): the statics' one Newton step does not move it beyond round-off, on coarse and fine
+// chains, for modes 1-4.
 TEST(LumpedModel, StartFromTheContinuumIsTheDiscreteEquilibrium) {
   const shooting::ContinuumReference continuum;
   for (int mode = 1; mode <= 4; ++mode) {
@@ -166,11 +168,31 @@ TEST(LumpedModel, StartFromTheContinuumIsTheDiscreteEquilibrium) {
       const LumpedChainModel<3> model(chain::dimensionless_chain(alpha), beads);
       const Eigen::VectorXd start = model.from_equilibrium(e);
       const ancf::StaticSolution statics = ancf::solve_static(model, start);
-      EXPECT_EQ(statics.iterations, 0) << mode << " " << beads << ": residual " << statics.residual;
+      EXPECT_LE(statics.iterations, 1) << mode << " " << beads << ": residual " << statics.residual;
+      EXPECT_LT((statics.q - start).lpNorm<Eigen::Infinity>(), 1e-9) << mode << " " << beads;
       EXPECT_NEAR(model.free_end_position(start)[1], e.y_free, 0.05 * e.y_free) << mode << " " << beads;
       EXPECT_EQ(model.free_end_position(start)[2], 0.0);
     }
   }
+}
+
+// The equilibrium of a nearby alpha meets the statics' round-off floor on 400 beads (EA / h amplifies the
+// rounding of the positions) while it is off coherently along the soft lateral modes: the statics must
+// still move it to this alpha's equilibrium, the one hung from the free end (an independent construction).
+TEST(LumpedModel, TheEquilibriumOfANearbyAlphaIsMovedToThisAlphasOne) {
+  const double alpha = 48.72, nearby = 48.725;
+  const auto hung = [](double a) {
+    const LumpedChainModel<2> model(chain::dimensionless_chain(a), 400);
+    return std::pair{model, model.from_equilibrium(shooting::ShootingSolver().solve(a, 4))};
+  };
+  const auto [model, exact] = hung(alpha);
+  const Eigen::VectorXd neighbour = hung(nearby).second;
+  const double y = model.free_end_position(exact)[1];
+  ASSERT_GT(std::abs(model.free_end_position(neighbour)[1] - y), 1e-6 * y);
+  const ancf::StaticSolution statics = ancf::solve_static(model, neighbour);
+  std::printf("mode 4, 400 beads: y_free %.12f at %.3f, %.12f at %.3f, the statics from the latter %.12f\n", y,
+              alpha, model.free_end_position(neighbour)[1], nearby, model.free_end_position(statics.q)[1]);
+  EXPECT_NEAR(model.free_end_position(statics.q)[1], y, 1e-8 * y);  // measured 4.2e-9; 1.5e-4 unmoved
 }
 
 TEST(LumpedModel, RefusesBendingStiffnessAndBadBeadCounts) {
@@ -282,6 +304,49 @@ TEST(LumpedConvergence, PlanarEquilibriaConvergeToTheShootingSolution) {
     EXPECT_NEAR(observed_order(errors[1], errors[2]), 2.0, 0.2) << mode << " " << alpha;
     EXPECT_LT(errors[2], 1e-5) << mode << " " << alpha;
   }
+}
+
+// The chain's own branch points (the vertical state's lateral eigenvalues) lie below the continuum's, and
+// converge to them at second order in 1/N (measured 1.97 to 2.06 for modes 2-5 from 100 to 800 beads; mode
+// 4 on 400 beads: 34.7432, 0.0169 below alpha_4). Mode 1 is left out: its shift reaches the round-off of
+// the eigenvalues by 400 beads.
+TEST(LumpedConvergence, BranchPointsConvergeToTheContinuumAtSecondOrder) {
+  for (int mode = 2; mode <= 5; ++mode) {
+    const double critical = linear::critical_alpha(mode);
+    std::vector<double> shifts;
+    for (int beads : {100, 200, 400, 800}) {
+      const LumpedChainModel<2> model(chain::dimensionless_chain(critical, kInextensible), beads);
+      shifts.push_back(ancf::discrete_branch_point(model, mode, ancf::AnalysisOptions{}) - critical);
+      std::printf("mode %d, %d beads: alpha_n^h - alpha_n = %.4e\n", mode, beads, shifts.back());
+      EXPECT_LT(shifts.back(), 0.0) << mode << " " << beads;
+    }
+    for (std::size_t k = 1; k < shifts.size(); ++k) EXPECT_NEAR(observed_order(shifts[k - 1], shifts[k]), 2.0, 0.1) << mode;
+  }
+}
+
+// Near the chain's own branch point (below alpha_n) its amplitude is far above the continuum's: the onset
+// start rescales the discrete equilibrium hung from the free end (already at the discrete amplitude) and
+// must land on that equilibrium (mode 4 on 400 beads was refused at these alphas, alpha 35.00992 in the
+// sweep of modes 1-5), and follow the onset law y^2 = c (alpha - alpha_4^h) of the chain's own branch
+// point (c within 2%: measured 0.6%). 1e-6 above alpha_4 (24 times the continuum's amplitude) the
+// hung chain is no reference: its secant stops on the round-off floor near the axis.
+TEST(LumpedModel, TheStatesAboveAlphaNNearTheChainsOwnBranchPointAreFound) {
+  const double own = ancf::discrete_branch_point(LumpedChainModel<2>(chain::dimensionless_chain(34.76), 400), 4, {});
+  std::vector<double> law;
+  for (double alpha : {34.7601, 34.77, 34.9, 35.00992}) {
+    const LumpedChainModel<2> model(chain::dimensionless_chain(alpha), 400);
+    const shooting::Equilibrium e = shooting::ShootingSolver(ancf::seed_shooting_options()).solve(alpha, 4);
+    const ancf::EquilibriumStability s = ancf::analyze_equilibrium(model, e, ancf::AnalysisOptions{});
+    const double hung = model.free_end_position(model.from_equilibrium(e))[1];
+    std::printf("mode 4, 400 beads, alpha %.5f: y_free %.6e, hung %.6e, continuum %.6e\n", alpha, s.y_free, hung, e.y_free);
+    if (alpha > 34.761) {
+      EXPECT_NEAR(s.y_free, hung, 1e-8 * hung) << alpha;
+    }
+    EXPECT_GT(s.y_free, 1.02 * e.y_free) << alpha;
+    EXPECT_EQ(s.modal.unstable_count, 3) << alpha;
+    law.push_back(s.y_free * s.y_free / (alpha - own));
+  }
+  for (double c : law) EXPECT_NEAR(c, law.front(), 2e-2 * law.front());
 }
 
 // Mode n: n - 1 negative stiffness directions in its plane and n - 1 out of it; with damping relative to
