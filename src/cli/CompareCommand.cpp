@@ -27,10 +27,10 @@ int run_compare(const CompareOptions& o) {
   const Progress progress(o.quiet);
   const compare::Comparison c = compare::compare(data.points, data.name, [&](const std::string& m) { progress.update(m); });
   progress.update("writing figures");
-  report::write_comparison(o.out, c, o.log_alpha);
+  const std::vector<std::string> written = report::write_comparison(o.out, c, o.log_alpha);
   outputs.commit();
   progress.finish();
-  std::cout << report::comparison_summary(c, data.name, o.out);
+  std::cout << report::comparison_summary(c, data.name, o.out, written);
   return 0;
 }
 

@@ -59,10 +59,10 @@ int run_diagram(const DiagramOptions& o) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   progress.update("writing figures");
   const report::DiagramFiles files{!settings.labels.empty(), o.log_alpha, o.onset};  // shapes with --at or --at-omega
-  const bool drawn = report::write_diagram(o.out, d, files);
+  const std::vector<std::string> written = report::write_diagram(o.out, d, files);
   outputs.commit();
   progress.finish();
-  std::cout << report::diagram_summary(d, seconds, o.out, files, drawn);
+  std::cout << report::diagram_summary(d, seconds, o.out, written);
   return 0;
 }
 

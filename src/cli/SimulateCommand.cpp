@@ -11,6 +11,7 @@
 #include "common/Errors.hpp"
 #include "common/Format.hpp"
 #include "common/Progress.hpp"
+#include "output/Figure.hpp"
 #include "report/Json.hpp"
 #include "report/RunLimits.hpp"
 #include "report/SimulationReport.hpp"
@@ -110,6 +111,8 @@ int run_simulate(const SimulateOptions& o) {
   const report::SimulationFiles files = simulate_and_write();
   for (const std::string& note : files.notes) std::cerr << "helicoseir: note: " << note << '\n';
   outputs.commit();
+  // stdout is the summary's JSON: the files written are said on stderr, as the notes.
+  std::cerr << "simulate: " << output::wrote_line(o.out, files.written) << '\n';
   std::cout << report::dump(files.summary);
   return 0;
 }

@@ -1,7 +1,7 @@
 // `helicoseir stability`: the modal stability of one equilibrium (ANCF statics + lowest eigenvalues), or a
 // sweep over the branches of a mode range with stability.csv, the diagram with stable parts solid and
-// unstable parts dashed, the eigenvalues against alpha, the unstable eigenvectors of the paper's two cases
-// and report.md (built in report/StabilityReport). With --3d, the verdict in space of one equilibrium: the
+// unstable parts dashed, the eigenvalues against alpha, the unstable eigenvectors of the paper's cases inside
+// the sweep and report.md (built in report/StabilityReport). With --3d, the verdict in space of one equilibrium: the
 // gyroscopic spectrum with the Coriolis force (report/GyroscopicReport).
 #include <iostream>
 #include <optional>
@@ -179,8 +179,9 @@ int run_sweep(const StabilityOptions& o) {
   const Progress progress(o.quiet);
   const auto branches = ancf::sweep_stability(sweep, [&](const std::string& m) { progress.update(m); });
   progress.finish();
-  report::write_stability_outputs(o.out, branches, settings);
+  const std::vector<std::string> written = report::write_stability_outputs(o.out, branches, sweep, settings);
   outputs.commit();  // before the exit 3 for failed points: the sweep writes everything
+  std::cout << report::stability_summary(branches, o.out, written);
   const std::string failed = report::failure_summary(branches, o.out);
   if (!failed.empty()) throw ConvergenceError(failed);
   return 0;
@@ -207,7 +208,9 @@ void register_stability(CLI::App& app, Action& action) {
   auto* mode = cmd->add_option("--mode", o->mode, "one equilibrium: mode n >= 1, or 0 for the vertical state")
                    ->transform(integer_in(0, kMaxMode));
   auto* modes =
-      cmd->add_option("--modes", o->modes, "sweep: modes 'N' or 'N-M' (the vertical state is always included)")
+      cmd->add_option("--modes", o->modes,
+                      "sweep: modes 'N' or 'N-M' (the vertical state is always included); the paper's cases "
+                      "(mode 2 at alpha = 14.6789, mode 3 at 40.7747) are analysed when inside --modes and --alpha-max")
           ->check(mode_range(1, kMaxMode));
   auto* alpha_max =
       cmd->add_option("--alpha-max", o->alpha_max, "sweep: largest alpha, 0 < alpha-max <= 1e4 (default 50)")

@@ -1,5 +1,6 @@
 #include "output/Figure.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <fcntl.h>
 #include <memory>
@@ -179,6 +180,31 @@ bool render(const fs::path& dir, const std::vector<Figure>& figures) {
   bool all_done = true;
   for (const auto& r : renderings) all_done = r->finish() && all_done;
   return all_done;
+}
+
+std::vector<std::string> written_files(const std::vector<Figure>& figures, bool drawn) {
+  std::vector<std::string> names;
+  for (const Figure& f : figures) {
+    for (const DataFile& d : f.data) names.push_back(d.name);
+    names.push_back(f.name + ".gp");
+    if (!drawn) continue;
+    for (const Terminal& t : kTerminals) names.push_back(f.name + t.extension);
+  }
+  return names;
+}
+
+std::string markdown_figure(const std::string& caption, const std::string& name, bool drawn) {
+  return drawn ? "![" + caption + "](" + name + ".png)" : "[" + caption + " (gnuplot script)](" + name + ".gp)";
+}
+
+bool was_drawn(const std::vector<std::string>& written, const std::string& name) {
+  return std::find(written.begin(), written.end(), name + ".png") != written.end();
+}
+
+std::string wrote_line(const std::string& dir, const std::vector<std::string>& names) {
+  std::string line = "wrote " + dir + "/{";
+  for (std::size_t k = 0; k < names.size(); ++k) line += (k ? "," : "") + names[k];
+  return line + "}";
 }
 
 bool render_animation(const fs::path& dir, const Figure& animation, int delay) {

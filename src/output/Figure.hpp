@@ -33,6 +33,16 @@ void set_rendering(bool enabled);
 bool render(const std::filesystem::path& dir, const Figure& figure);
 // The same for several figures, all rendered concurrently; true when every one was drawn.
 bool render(const std::filesystem::path& dir, const std::vector<Figure>& figures);
+// The names of the files render() wrote for `figures`: every data file and script, and when `drawn` (its
+// result) the PNG, SVG and PDF of each; so that a command's "wrote" line lists exactly what is there.
+std::vector<std::string> written_files(const std::vector<Figure>& figures, bool drawn);
+// A Markdown image of the rendered figure NAME.png, or when it was not drawn a link to its script NAME.gp:
+// a report never links a file that is not there. `name` may start with a folder.
+std::string markdown_figure(const std::string& caption, const std::string& name, bool drawn);
+// Whether `written` (written_files) holds the rendered figure NAME.png.
+bool was_drawn(const std::vector<std::string>& written, const std::string& name);
+// "wrote DIR/{a,b,c}": the files a command wrote into `dir`, in the order given.
+std::string wrote_line(const std::string& dir, const std::vector<std::string>& names);
 // Writes the data files and NAME.gp, then NAME.gif: an animated GIF with one frame per plot command of the
 // script, `delay` hundredths of a second apart. Returns false when it was not drawn.
 bool render_animation(const std::filesystem::path& dir, const Figure& animation, int delay);

@@ -75,12 +75,17 @@ ComparisonData comparison_data(const std::optional<std::string>& path) {
   return {name, parse_checked_data(example_comparison_data(), name)};
 }
 
-bool write_comparison(const std::filesystem::path& dir, const compare::Comparison& c, bool log_alpha) {
+std::vector<std::string> write_comparison(const std::filesystem::path& dir, const compare::Comparison& c,
+                                          bool log_alpha) {
   write_file_atomically(dir / "residuals.csv", compare::residuals_csv(c.residuals));
-  return output::render(dir, comparison_figure(c, log_alpha));
+  const std::vector<output::Figure> figures = {comparison_figure(c, log_alpha)};
+  std::vector<std::string> written = {"residuals.csv"};
+  for (const std::string& name : output::written_files(figures, output::render(dir, figures))) written.push_back(name);
+  return written;
 }
 
-std::string comparison_summary(const compare::Comparison& c, const std::string& data, const std::string& out) {
+std::string comparison_summary(const compare::Comparison& c, const std::string& data, const std::string& out,
+                               const std::vector<std::string>& written) {
   double worst_relative = 0.0, worst_sigma = 0.0;
   int line_relative = 0, line_sigma = 0;
   for (const auto& r : c.residuals) {
@@ -98,9 +103,7 @@ std::string comparison_summary(const compare::Comparison& c, const std::string& 
   s << "compare: " << c.residuals.size() << " data rows from " << data << "; max |relative residual| "
     << worst_relative << " (line " << line_relative << ")";
   if (line_sigma > 0) s << ", max |residual| / uncertainty " << worst_sigma << " (line " << line_sigma << ")";
-  s << "; wrote " << out << "/{residuals.csv,branches.csv,special_points.csv"
-    << (data_overlay(c.residuals).plots.empty() ? "" : ",comparison_points.csv")
-    << ",comparison.gp,comparison.png,comparison.svg,comparison.pdf}\n";
+  s << "; " << output::wrote_line(out, written) << '\n';
   return s.str();
 }
 

@@ -27,10 +27,14 @@ struct ComparisonData {
 };
 ComparisonData comparison_data(const std::optional<std::string>& path);
 
-// residuals.csv and the comparison figure rendered into `dir`; true when the figure was drawn.
-bool write_comparison(const std::filesystem::path& dir, const compare::Comparison& c, bool log_alpha);
+// residuals.csv and the comparison figure rendered into `dir`; returns the names of the files written
+// (output::written_files: no PNG that was not drawn).
+std::vector<std::string> write_comparison(const std::filesystem::path& dir, const compare::Comparison& c,
+                                          bool log_alpha);
 
-// "compare: N data rows from DATA; max |relative residual| ... ; wrote OUT/{...}" and a newline.
-std::string comparison_summary(const compare::Comparison& c, const std::string& data, const std::string& out);
+// "compare: N data rows from DATA; max |relative residual| ... ; wrote OUT/{...}" and a newline: `written` as
+// write_comparison returned it.
+std::string comparison_summary(const compare::Comparison& c, const std::string& data, const std::string& out,
+                               const std::vector<std::string>& written);
 
 }  // namespace helicoseir::report

@@ -168,15 +168,16 @@ DiagramOverlay onset_overlay(const BifurcationDiagram& d) {
   return overlay;
 }
 
-bool write_diagram(const std::filesystem::path& dir, const BifurcationDiagram& d, const DiagramFiles& files) {
+std::vector<std::string> write_diagram(const std::filesystem::path& dir, const BifurcationDiagram& d,
+                                       const DiagramFiles& files) {
   std::vector<output::Figure> figures{
       diagram_figure(d, files.log_alpha, "diagram", files.onset ? onset_overlay(d) : DiagramOverlay{})};
   if (files.shapes) figures.push_back(shapes_figure(d));
-  return output::render(dir, figures);
+  return output::written_files(figures, output::render(dir, figures));
 }
 
 std::string diagram_summary(const BifurcationDiagram& d, double seconds, const std::string& out,
-                            const DiagramFiles& files, bool drawn) {
+                            const std::vector<std::string>& written) {
   std::map<SpecialType, int> count;
   for (const auto& p : d.special_points) ++count[p.type];
   std::ostringstream s;
@@ -184,10 +185,7 @@ std::string diagram_summary(const BifurcationDiagram& d, double seconds, const s
   s << "diagram: " << d.branches.size() << " branches (vertical state and " << d.branches.size() - 1
     << (d.branches.size() == 2 ? " mode), " : " modes), ") << d.point_count() << " points, "
     << count[SpecialType::BranchPoint] << " BP, " << count[SpecialType::Fold] << " LP, " << count[SpecialType::Label]
-    << " UZ in " << seconds << " s; wrote " << out << "/{branches.csv,special_points.csv"
-    << (files.onset ? ",onset_law.csv" : "") << ",diagram.gp" << (drawn ? ",diagram.png,diagram.svg,diagram.pdf" : "")
-    << (files.shapes ? std::string(",shapes.csv,shapes.gp") + (drawn ? ",shapes.png,shapes.svg,shapes.pdf" : "") : "")
-    << "}\n";
+    << " UZ in " << seconds << " s; " << output::wrote_line(out, written) << '\n';
   return s.str();
 }
 

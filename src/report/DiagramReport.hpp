@@ -43,13 +43,13 @@ struct DiagramFiles {
 };
 
 // The diagram figure ("diagram") and, if asked, the shapes figure, with their data, rendered into `dir`;
-// true when every figure was drawn (see output::render).
-bool write_diagram(const std::filesystem::path& dir, const continuation::BifurcationDiagram& d,
-                   const DiagramFiles& files);
+// returns the names of the files written (output::written_files: no PNG that was not drawn).
+std::vector<std::string> write_diagram(const std::filesystem::path& dir, const continuation::BifurcationDiagram& d,
+                                       const DiagramFiles& files);
 
-// "diagram: N branches (...), P points, B BP, F LP, U UZ in T s; wrote OUT/{...}" and a newline: the files
-// named are those write_diagram wrote into `out` (`drawn`: its result).
+// "diagram: N branches (...), P points, B BP, F LP, U UZ in T s; wrote OUT/{...}" and a newline: `written`
+// as write_diagram returned it.
 std::string diagram_summary(const continuation::BifurcationDiagram& d, double seconds, const std::string& out,
-                            const DiagramFiles& files, bool drawn);
+                            const std::vector<std::string>& written);
 
 }  // namespace helicoseir::report

@@ -331,11 +331,7 @@ std::vector<std::string> write_spatial_outputs(const std::filesystem::path& dir,
                                                spatial_diagram_figure(sweep, options)};
   const bool drawn = output::render(dir, figures);
   std::vector<std::string> written = {"flutter_windows.csv"};
-  for (const output::Figure& f : figures) {
-    for (const output::DataFile& d : f.data) written.push_back(d.name);
-    written.push_back(f.name + ".gp");
-    if (drawn) written.insert(written.end(), {f.name + ".png", f.name + ".svg", f.name + ".pdf"});
-  }
+  for (const std::string& name : output::written_files(figures, drawn)) written.push_back(name);
   write_file_atomically(dir / "report.md", spatial_report(sweep, options, drawn));
   written.push_back("report.md");
   return written;
@@ -354,9 +350,8 @@ std::string spatial_summary(const gyroscopic::GyroscopicSweep& sweep, const std:
   }
   std::ostringstream s;
   s << "stability --3d: " << sweep.branches.size() << " branches, " << states << " states, "
-    << (windows.str().empty() ? "no flutter window" : "flutter windows " + windows.str()) << "; wrote " << out << "/{";
-  for (std::size_t k = 0; k < written.size(); ++k) s << (k ? "," : "") << written[k];
-  s << "}\n";
+    << (windows.str().empty() ? "no flutter window" : "flutter windows " + windows.str()) << "; "
+    << output::wrote_line(out, written) << '\n';
   return s.str();
 }
 

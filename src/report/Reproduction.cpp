@@ -1,6 +1,5 @@
 #include "report/Reproduction.hpp"
 
-#include <algorithm>
 #include <sstream>
 
 #include "common/AtomicFile.hpp"
@@ -62,7 +61,7 @@ std::string paper_shapes_section(const fs::path& out, const shooting::ShootingOp
   output::Figure figure{"paper_shapes", "", {}, 700, 800};
   std::ostringstream plot, md;
   md << "## The paper's two cases\n\nRelative equilibria from the configuration equation (paper eq. 10), the initial "
-        "shapes of the paper's Figs. 4 and 5 ([paper_shapes.png](paper_shapes.png), data beside it).\n\n"
+        "shapes of the paper's Figs. 4 and 5 (figure `paper_shapes`, data beside it).\n\n"
         "| alpha | mode | omega (rad/s) | tau_free | y_free / l | x_free / l | t_top | phi_top (deg) | top tension / (mu g l) |\n"
         "|---|---|---|---|---|---|---|---|---|\n";
   plot << "set title 'Relative equilibria of the paper''s cases (l = 1 m)'\n"
@@ -85,8 +84,8 @@ std::string paper_shapes_section(const fs::path& out, const shooting::ShootingOp
   }
   plot << "\n";
   figure.script = plot.str();
-  output::render(out, figure);
-  return md.str() + "\n![paper shapes](paper_shapes.png)\n\n";
+  const bool drawn = output::render(out, figure);
+  return md.str() + "\n" + output::markdown_figure("paper shapes", "paper_shapes", drawn) + "\n\n";
 }
 
 std::string diagram_section(const fs::path& out, const shooting::ShootingOptions& options) {
@@ -97,13 +96,15 @@ std::string diagram_section(const fs::path& out, const shooting::ShootingOptions
   for (const chain::PaperCase& c : chain::kPaperCases) settings.labels.push_back(c.alpha());
   settings.shooting = options;
   continuation::validate(settings);
-  write_diagram(stage_folder(out, "diagram"), continuation::compute_diagram(settings),
-                {.shapes = true, .log_alpha = false});
+  const bool drawn = output::was_drawn(write_diagram(stage_folder(out, "diagram"), continuation::compute_diagram(settings),
+                                                     {.shapes = true, .log_alpha = false}),
+                                       "diagram");
   return "## Bifurcation diagram\n\nModes 1-5 by pseudo-arclength continuation to alpha = 60 (mode 5 is born at "
          "alpha_5 = 55.73, beyond the paper's range of 50), branch points on the vertical state, the paper's two cases "
          "labelled ([branches.csv](diagram/branches.csv), "
-         "[special_points.csv](diagram/special_points.csv)).\n\n![diagram](diagram/diagram.png)\n\n"
-         "![shapes at the labelled points](diagram/shapes.png)\n\n";
+         "[special_points.csv](diagram/special_points.csv)).\n\n" +
+         output::markdown_figure("diagram", "diagram/diagram", drawn) + "\n\n" +
+         output::markdown_figure("shapes at the labelled points", "diagram/shapes", drawn) + "\n\n";
 }
 
 std::string stability_section(const fs::path& out, const shooting::ShootingOptions& seed) {
@@ -116,14 +117,17 @@ std::string stability_section(const fs::path& out, const shooting::ShootingOptio
   sweep.validate();
   const fs::path dir = stage_folder(out, "stability");
   const auto branches = ancf::sweep_stability(sweep);
-  write_stability_outputs(dir, branches, {.scales = chain::kPaperChain.scales(), .analysis = sweep.analysis});
+  const bool drawn = output::was_drawn(
+      write_stability_outputs(dir, branches, sweep, {.scales = chain::kPaperChain.scales(), .analysis = sweep.analysis}),
+      "diagram_stability");
   const std::string failed = failure_summary(branches, dir.string());
   if (!failed.empty()) throw ConvergenceError(failed);
   return "## Modal stability (ANCF, 64 elements)\n\nEvery branch to alpha = 60 (as the diagram) and the paper's cases: number of "
          "unstable directions, eigenvalues, unstable eigenvectors ([report](stability/report.md), "
-         "[stability.csv](stability/stability.csv)). Stable parts solid, unstable dashed.\n\n"
-         "![stability diagram](stability/diagram_stability.png)\n\n![eigenvalues](stability/eigenvalues.png)\n\n"
-         "![unstable eigenvectors](stability/unstable_modes.png)\n\n";
+         "[stability.csv](stability/stability.csv)). Stable parts solid, unstable dashed.\n\n" +
+         output::markdown_figure("stability diagram", "stability/diagram_stability", drawn) + "\n\n" +
+         output::markdown_figure("eigenvalues", "stability/eigenvalues", drawn) + "\n\n" +
+         output::markdown_figure("unstable eigenvectors", "stability/unstable_modes", drawn) + "\n\n";
 }
 
 // The paper's cases in space, and the window map of the vertical state and modes 1-5 to alpha = 60.
@@ -142,11 +146,10 @@ std::string spatial_section(const fs::path& out, const shooting::ShootingOptions
   const std::vector<std::string> written = write_spatial_outputs(dir, map, sweep);
   const std::string failed = spatial_failure_summary(map, dir.string());
   if (!failed.empty()) throw ConvergenceError(failed);
-  std::string figures;
-  if (std::find(written.begin(), written.end(), "diagram_3d.png") != written.end()) {
-    figures = "![diagram in space](stability3d/diagram_3d.png)\n\n![Krein diagram](stability3d/krein.png)\n\n"
-              "![growth rate](stability3d/growth_rate.png)\n\n";
-  }
+  const bool drawn = output::was_drawn(written, "diagram_3d");
+  const std::string figures = output::markdown_figure("diagram in space", "stability3d/diagram_3d", drawn) + "\n\n" +
+                              output::markdown_figure("Krein diagram", "stability3d/krein", drawn) + "\n\n" +
+                              output::markdown_figure("growth rate", "stability3d/growth_rate", drawn) + "\n\n";
   return "## Stability in space (the Coriolis force)\n\nThe paper's two cases on the ANCF cable in space (" +
          std::to_string(sweep.analysis.elements) +
          " elements), the spectrum of (lambda^2 M + lambda (G + gamma M) + K) x = 0 about the planar equilibrium, "
@@ -170,18 +173,24 @@ std::string simulation_section(const fs::path& out, const shooting::ShootingOpti
     dynamics::ChainSimulationOptions run = paper_simulation(c, kSimulatedTime);
     run.shooting = options;
     // The paper's runs are within every thinning limit: no notes to pass on.
-    write_simulation_outputs(stage_folder(out, folder), run, dynamics::simulate_chain(run), {});
+    const bool drawn =
+        output::was_drawn(write_simulation_outputs(stage_folder(out, folder), run, dynamics::simulate_chain(run), {}).written,
+                          "frames");
     md << "### Form " << c.mode << ", omega = " << c.omega << " rad/s\n\n[summary.json](" << folder
-       << "/summary.json)\n\n![frames](" << folder << "/frames.png)\n\n![history](" << folder << "/history.png)\n\n";
+       << "/summary.json)\n\n" << output::markdown_figure("frames", folder + "/frames", drawn) << "\n\n"
+       << output::markdown_figure("history", folder + "/history", drawn) << "\n\n";
   }
   return md.str();
 }
 
 std::string comparison_section(const fs::path& out, const ReproductionSettings& settings) {
   const std::string& name = settings.comparison_name;
-  write_comparison(stage_folder(out, "comparison"), compare::compare(settings.comparison_data, name), false);
+  const bool drawn = output::was_drawn(
+      write_comparison(stage_folder(out, "comparison"), compare::compare(settings.comparison_data, name), false),
+      "comparison");
   return "## Comparison with data\n\nThe model against the points of `" + fs::path(name).filename().string() +
-         "` ([residuals.csv](comparison/residuals.csv)).\n\n![comparison](comparison/comparison.png)\n\n";
+         "` ([residuals.csv](comparison/residuals.csv)).\n\n" +
+         output::markdown_figure("comparison", "comparison/comparison", drawn) + "\n\n";
 }
 
 }  // namespace

@@ -353,10 +353,20 @@ Thinned thin(const Result& r, double sample_interval, const std::string& file, d
 template Thinned thin(const dynamics::ChainSimulation&, double, const std::string&, double, std::size_t);
 template Thinned thin(const dynamics::SpatialSimulation&, double, const std::string&, double, std::size_t);
 
+void SimulationFiles::add_figures(const std::filesystem::path& dir, const std::vector<output::Figure>& figures) {
+  for (const std::string& name : output::written_files(figures, output::render(dir, figures))) written.push_back(name);
+}
+
+void SimulationFiles::add_animation(const std::filesystem::path& dir, const output::Figure& animation, int delay) {
+  for (const output::DataFile& d : animation.data) written.push_back(d.name);
+  written.push_back(animation.name + ".gp");
+  if (output::render_animation(dir, animation, delay)) written.push_back(animation.name + ".gif");
+}
+
 SimulationFiles write_simulation_outputs(const std::filesystem::path& dir, const dynamics::ChainSimulationOptions& run,
                                          const dynamics::ChainSimulation& r,
                                          const SimulationReportSettings& settings) {
-  SimulationFiles files{simulation_summary(run, r), {}};
+  SimulationFiles files{simulation_summary(run, r), {}, {"summary.json", "timing.json", "trajectory.csv"}};
   const auto thinned = [&](const std::string& file, double wanted_interval, std::size_t limit) {
     Thinned t = thin(r, run.sample_interval, file, wanted_interval, limit);
     if (!t.note.empty()) files.notes.push_back(t.note);
@@ -369,11 +379,11 @@ SimulationFiles write_simulation_outputs(const std::filesystem::path& dir, const
   write_file_atomically(dir / "trajectory.csv", centerline_csv(r, trajectory.every));
   const std::string caption = title(run);
   const Thinned frames = thinned("frames.png", settings.frame_interval, kMaxOverlaid);
-  output::render(dir, {frames_figure(centerline_csv(r, frames.every), caption),
-                       history_figure(history_csv(r), caption, r.y_free_mode1)});
+  files.add_figures(dir, {frames_figure(centerline_csv(r, frames.every), caption),
+                          history_figure(history_csv(r), caption, r.y_free_mode1)});
   if (settings.gif) {
     const Thinned gif = thinned("animation.gif", kGifInterval, kMaxGifFrames);
-    output::render_animation(
+    files.add_animation(
         dir, animation_figure(centerline_csv(r, gif.every), gif.frames, gif.interval, caption, 1.05 * run.cable.length),
         5);
   }
@@ -431,7 +441,7 @@ std::string spatial_history_csv(const dynamics::SpatialSimulation& r) {
 SimulationFiles write_spatial_outputs(const std::filesystem::path& dir, const dynamics::SpatialSimulationOptions& options,
                                       const dynamics::SpatialSimulation& r, const SimulationReportSettings& settings) {
   const dynamics::ChainSimulationOptions& run = options.run;
-  SimulationFiles files{spatial_summary(options, r), {}};
+  SimulationFiles files{spatial_summary(options, r), {}, {"summary.json", "timing.json", "trajectory.csv"}};
   const auto thinned = [&](const std::string& file, double wanted_interval, std::size_t limit) {
     Thinned t = thin(r, run.sample_interval, file, wanted_interval, limit);
     if (!t.note.empty()) files.notes.push_back(t.note);
@@ -446,11 +456,12 @@ SimulationFiles write_spatial_outputs(const std::filesystem::path& dir, const dy
   const std::string history = spatial_history_csv(r);
   const Transient window = transient_of(r);
   const Thinned frames = thinned("frames.png", settings.frame_interval, kMaxOverlaid);
-  output::render(dir, {side_views_figure(centerline_csv(r, frames.every, window.begin, window.end), caption, window, run.cable.length),
-                       top_view_figure(history, caption, r, window), space_history_figure(history, caption, r)});
+  files.add_figures(dir, {side_views_figure(centerline_csv(r, frames.every, window.begin, window.end), caption, window,
+                                            run.cable.length),
+                          top_view_figure(history, caption, r, window), space_history_figure(history, caption, r)});
   if (settings.gif) {
     const Thinned gif = thinned("animation.gif", kGifInterval, kMaxGifFrames);
-    output::render_animation(dir,
+    files.add_animation(dir,
                              space_animation_figure(centerline_csv(r, gif.every), gif.frames, gif.interval, caption,
                                                     1.05 * run.cable.length),
                              5);
@@ -492,12 +503,13 @@ std::string space_simulation_section(const std::filesystem::path& out, const sho
     ensure_writable_directory(dir);
     // The notes of thinned files are the figures' business here: the report links the summary.
     const dynamics::SpatialSimulation r = dynamics::simulate_in_space(o);
-    write_spatial_outputs(dir, o, r, {.gif = false});
+    const bool drawn = output::was_drawn(write_spatial_outputs(dir, o, r, {.gif = false}).written, "history");
     const auto rate = [](double v) { return std::isfinite(v) ? format_number(v, 4) + " 1/s" : std::string("none"); };
     md << "### " << run.title << "\n\n[summary.json](" << run.folder << "/summary.json): largest distance from the "
        << "equilibrium " << format_number(r.max_distance / o.run.perturbation, 3) << " eps, growth rate predicted "
-       << rate(r.growth_rate_predicted) << ", measured " << rate(r.growth_rate_measured) << ", energy drift " << format_number(r.energy_drift, 2) << " of |E|.\n\n![history](" << run.folder
-       << "/history.png)\n\n![from above](" << run.folder << "/top_view.png)\n\n";
+       << rate(r.growth_rate_predicted) << ", measured " << rate(r.growth_rate_measured) << ", energy drift " << format_number(r.energy_drift, 2) << " of |E|.\n\n"
+       << output::markdown_figure("history", std::string(run.folder) + "/history", drawn) << "\n\n"
+       << output::markdown_figure("from above", std::string(run.folder) + "/top_view", drawn) << "\n\n";
   }
   return md.str();
 }

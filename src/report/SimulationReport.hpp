@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "dynamics/Simulation.hpp"
+#include "output/Figure.hpp"
 #include "dynamics/SpatialSimulation.hpp"
 #include "chain/PaperCases.hpp"
 
@@ -56,6 +57,10 @@ Thinned thin(const Result& result, double sample_interval, const std::string& fi
 struct SimulationFiles {
   nlohmann::ordered_json summary;  // as written to summary.json
   std::vector<std::string> notes;  // of the files thinned beyond what was asked for
+  std::vector<std::string> written;  // the names of the files written (no figure that was not drawn)
+  // Records the figures rendered into `dir` (output::render) and, if given, the animation.
+  void add_figures(const std::filesystem::path& dir, const std::vector<output::Figure>& figures);
+  void add_animation(const std::filesystem::path& dir, const output::Figure& animation, int delay);
 };
 // Writes summary.json, timing.json, trajectory.csv, frames.*, history.* and (with settings.gif) animation.gif into
 // `dir`.

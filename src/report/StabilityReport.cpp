@@ -249,12 +249,15 @@ output::Figure unstable_modes_figure(const std::vector<PaperCaseStability>& case
                                      const ancf::AnalysisOptions& analysis) {
   output::Figure f;
   f.name = "unstable_modes";
-  f.width = 1100;
+  // A panel's width per case, so that one case is not drawn in the left half of an empty figure.
+  const int panels = static_cast<int>(cases.size());
+  f.width = 150 + 475 * panels;
   f.height = 700;
   std::ostringstream s;
-  s << "set multiplot layout 1," << cases.size() << " margins 0.07, 0.98, 0.24, 0.9 spacing 0.1, 0"
-    << " title 'Paper cases: equilibrium (black) and its unstable eigenvectors (dashed: displaced along each by "
-       "0.15 l at the largest node)'\n"
+  s << "set multiplot layout 1," << panels << " margins " << format_number(0.14 / panels, 3)
+    << ", 0.98, 0.24, 0.86 spacing 0.1, 0"
+    << " title \"Paper cases: equilibrium (black) and its unstable eigenvectors\\n(dashed: displaced along each by "
+       "0.15 l at the largest node)\"\n"
     << "set xlabel 'y / l'\nset ylabel 'x / l (down)'\nset size ratio -1\n"
     << "set xtics 0.1\nset key outside bottom center vertical font ',10'\n";
   Extent extent;
@@ -277,6 +280,18 @@ output::Figure unstable_modes_figure(const std::vector<PaperCaseStability>& case
   s << "unset multiplot\n";
   f.script = s.str();
   return f;
+}
+
+// Why a sweep has no paper case: what would include each.
+std::string paper_cases_outside() {
+  std::ostringstream s;
+  s << "None inside this sweep: ";
+  for (const chain::PaperCase& c : chain::kPaperCases) {
+    s << (&c == chain::kPaperCases ? "" : "; ") << "mode " << c.mode << " at alpha = " << c.alpha()
+      << " needs --modes with " << c.mode << " and --alpha-max >= " << c.alpha();
+  }
+  s << ".\n\n";
+  return s.str();
 }
 
 std::string eigen_table(const ancf::EquilibriumStability& p, const StabilityReportSettings& settings) {
@@ -357,14 +372,18 @@ std::string stability_csv(const std::vector<ancf::BranchStability>& branches, co
   return out.str();
 }
 
-std::vector<PaperCaseStability> analyze_paper_cases(const ancf::AnalysisOptions& analysis) {
+std::vector<PaperCaseStability> analyze_paper_cases(const ancf::SweepOptions& sweep) {
   std::vector<PaperCaseStability> cases;
-  for (const chain::PaperCase& c : chain::kPaperCases) cases.push_back({c, ancf::analyze_mode(c.alpha(), c.mode, analysis)});
+  for (const chain::PaperCase& c : chain::kPaperCases) {
+    const bool traced = std::find(sweep.modes.begin(), sweep.modes.end(), c.mode) != sweep.modes.end();
+    if (traced && c.alpha() <= sweep.alpha_max) cases.push_back({c, ancf::analyze_mode(c.alpha(), c.mode, sweep.analysis)});
+  }
   return cases;
 }
 
 std::string stability_report(const std::vector<ancf::BranchStability>& branches,
-                             const std::vector<PaperCaseStability>& cases, const StabilityReportSettings& settings) {
+                             const std::vector<PaperCaseStability>& cases, const StabilityReportSettings& settings,
+                             bool drawn) {
   const ancf::AnalysisOptions& analysis = settings.analysis;
   std::ostringstream s;
   s << "# Modal stability of the planar helicoseir (ANCF)\n\n"
@@ -378,7 +397,8 @@ std::string stability_report(const std::vector<ancf::BranchStability>& branches,
     << "Eigenvalues of K v = lambda M v in the rotating plane: lambda > 0 an oscillation at sqrt(lambda), "
        "lambda < 0 a divergence; the number of negative eigenvalues is the number of unstable directions "
        "(cross-checked with the LDL^T inertia of K).\n\n"
-    << "![diagram](diagram_stability.png) ![eigenvalues](eigenvalues.png)\n\n"
+    << output::markdown_figure("diagram", "diagram_stability", drawn) << ' '
+    << output::markdown_figure("eigenvalues", "eigenvalues", drawn) << "\n\n"
     << "Data: [stability.csv](stability.csv).\n\n## Unstable directions along each branch\n\n";
   int flagged = 0;
   for (const auto& b : branches) {
@@ -414,7 +434,8 @@ std::string stability_report(const std::vector<ancf::BranchStability>& branches,
       << format_number(settings.scales.omega_from_alpha(b.points.back().alpha), 6) << " rad/s):\n\n"
       << eigen_table(b.points.back(), settings) << '\n';
   }
-  s << "## The paper's cases\n\n![unstable modes](unstable_modes.png)\n\n";
+  s << "## The paper's cases\n\n"
+    << (cases.empty() ? paper_cases_outside() : output::markdown_figure("unstable modes", "unstable_modes", drawn) + "\n\n");
   for (const auto& [paper, result] : cases) {
     s << "### alpha = " << paper.alpha() << ", mode " << paper.mode << " (omega = "
       << format_number(settings.scales.omega_from_alpha(paper.alpha()), 6) << " rad/s): "
@@ -454,13 +475,28 @@ std::string failure_summary(const std::vector<ancf::BranchStability>& branches, 
 }
 
 
-void write_stability_outputs(const std::filesystem::path& dir, const std::vector<ancf::BranchStability>& branches,
-                             const StabilityReportSettings& settings) {
-  const std::vector<PaperCaseStability> cases = analyze_paper_cases(settings.analysis);
+std::vector<std::string> write_stability_outputs(const std::filesystem::path& dir,
+                                                 const std::vector<ancf::BranchStability>& branches,
+                                                 const ancf::SweepOptions& sweep,
+                                                 const StabilityReportSettings& settings) {
+  const std::vector<PaperCaseStability> cases = analyze_paper_cases(sweep);
   const std::string csv = stability_csv(branches, settings);
-  output::render(dir, {eigenvalue_figure(branches, csv, settings.analysis.stability.eigenvalues),
-                       diagram_figure(branches), unstable_modes_figure(cases, settings.analysis)});
-  write_file_atomically(dir / "report.md", stability_report(branches, cases, settings));
+  std::vector<output::Figure> figures = {eigenvalue_figure(branches, csv, settings.analysis.stability.eigenvalues),
+                                         diagram_figure(branches)};
+  if (!cases.empty()) figures.push_back(unstable_modes_figure(cases, settings.analysis));
+  const bool drawn = output::render(dir, figures);
+  write_file_atomically(dir / "report.md", stability_report(branches, cases, settings, drawn));
+  std::vector<std::string> written = output::written_files(figures, drawn);
+  written.push_back("report.md");
+  return written;
+}
+
+std::string stability_summary(const std::vector<ancf::BranchStability>& branches, const std::string& out,
+                              const std::vector<std::string>& written) {
+  std::size_t points = 0;
+  for (const auto& b : branches) points += b.points.size();
+  return "stability: " + std::to_string(branches.size()) + " branches, " + std::to_string(points) + " points; " +
+         output::wrote_line(out, written) + "\n";
 }
 
 }  // namespace helicoseir::report

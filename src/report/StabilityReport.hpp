@@ -1,7 +1,7 @@
 #pragma once
 // The reports of `stability`, built from its results: the JSON of one equilibrium, and for a sweep
 // stability.csv, the diagram with stable parts solid and unstable parts dashed, the eigenvalues against
-// alpha, the unstable eigenvectors of the paper's two cases and report.md.
+// alpha, the unstable eigenvectors of the paper's cases inside the sweep and report.md.
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -41,16 +41,28 @@ struct PaperCaseStability {
   chain::PaperCase paper;
   ancf::EquilibriumStability result;
 };
-std::vector<PaperCaseStability> analyze_paper_cases(const ancf::AnalysisOptions& analysis);
+// The paper's cases inside the sweep (a mode it traces, alpha <= its alpha_max), analysed with its analysis:
+// a sweep of other modes or a shorter range computes and writes none of them.
+std::vector<PaperCaseStability> analyze_paper_cases(const ancf::SweepOptions& sweep);
 
+// report.md; `drawn`: the figures were rendered (else it links their scripts, not missing PNGs).
 std::string stability_report(const std::vector<ancf::BranchStability>& branches,
-                             const std::vector<PaperCaseStability>& cases, const StabilityReportSettings& settings);
+                             const std::vector<PaperCaseStability>& cases, const StabilityReportSettings& settings,
+                             bool drawn);
 
 // Empty when every sweep point converged; else which did not, for the error that ends the command.
 std::string failure_summary(const std::vector<ancf::BranchStability>& branches, const std::string& dir);
 
-// Writes stability.csv, diagram_stability.*, eigenvalues.*, unstable_modes.* and report.md into `dir`.
-void write_stability_outputs(const std::filesystem::path& dir, const std::vector<ancf::BranchStability>& branches,
-                             const StabilityReportSettings& settings);
+// Writes stability.csv, diagram_stability.*, eigenvalues.*, for the paper's cases inside `sweep` (if any)
+// unstable_modes.*, and report.md into `dir`; returns the names of the files written.
+std::vector<std::string> write_stability_outputs(const std::filesystem::path& dir,
+                                                 const std::vector<ancf::BranchStability>& branches,
+                                                 const ancf::SweepOptions& sweep,
+                                                 const StabilityReportSettings& settings);
+
+// "stability: B branches, P points; wrote OUT/{...}" and a newline: `written` as write_stability_outputs
+// returned it.
+std::string stability_summary(const std::vector<ancf::BranchStability>& branches, const std::string& out,
+                              const std::vector<std::string>& written);
 
 }  // namespace helicoseir::report

@@ -2,6 +2,7 @@
 // domain before any work, residuals.csv and the overlaid diagram, the summary naming the worst rows.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -52,7 +53,9 @@ TEST(ComparisonReport, WritesResidualsAndTheOverlaidDiagram) {
   const compare::Comparison c = compare::compare(read_checked_data(data.string()), data.string());
   const fs::path out = data.parent_path() / "out";
   fs::create_directories(out);
-  write_comparison(out, c, false);
+  std::vector<std::string> written = write_comparison(out, c, false);
+  std::sort(written.begin(), written.end());  // exactly the folder's files: they make the "wrote" line
+  EXPECT_EQ(written, test::names(out));
   EXPECT_EQ(test::read(out / "residuals.csv"), compare::residuals_csv(c.residuals));
   // The residual panel's columns: (data - model) / model and uncertainty / model, the model y_free from
   // shooting here, alpha_2 = j0,2^2 / 4 (A&S Table 9.5: j0,2 = 5.520078110286311).
@@ -104,14 +107,12 @@ TEST(ComparisonReport, SummaryNamesTheWorstRows) {
     return r;
   };
   c.residuals = {residual(2, 0.01, std::nullopt), residual(3, -0.5, 1.0), residual(4, 0.2, -3.0)};
-  EXPECT_EQ(comparison_summary(c, "d.csv", "out"),
+  EXPECT_EQ(comparison_summary(c, "d.csv", "out", {"residuals.csv", "comparison.gp"}),
             "compare: 3 data rows from d.csv; max |relative residual| 0.5 (line 3), max |residual| / uncertainty 3 "
-            "(line 4); wrote out/{residuals.csv,branches.csv,special_points.csv,comparison.gp,comparison.png,"
-            "comparison.svg,comparison.pdf}\n");
+            "(line 4); wrote out/{residuals.csv,comparison.gp}\n");
   c.residuals = {residual(7, 0.25, std::nullopt)};
-  EXPECT_EQ(comparison_summary(c, "d.csv", "o"),
-            "compare: 1 data rows from d.csv; max |relative residual| 0.25 (line 7); wrote "
-            "o/{residuals.csv,branches.csv,special_points.csv,comparison.gp,comparison.png,comparison.svg,comparison.pdf}\n");
+  EXPECT_EQ(comparison_summary(c, "d.csv", "o", {"residuals.csv"}),
+            "compare: 1 data rows from d.csv; max |relative residual| 0.25 (line 7); wrote o/{residuals.csv}\n");
 }
 
 }  // namespace

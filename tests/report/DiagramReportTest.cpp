@@ -119,7 +119,11 @@ TEST_F(DiagramReport, OverlayAddsItsDataAndPlotClauses) {
 
 TEST_F(DiagramReport, WritesTheTablesFiguresAndScripts) {
   const fs::path dir = test::fresh_dir("diagram-report");
-  const bool drawn = write_diagram(dir, d(), {.shapes = true, .log_alpha = false});
+  const std::vector<std::string> written = write_diagram(dir, d(), {.shapes = true, .log_alpha = false});
+  const bool drawn = std::find(written.begin(), written.end(), "diagram.png") != written.end();
+  std::vector<std::string> sorted = written;  // exactly the folder's files: they make the "wrote" line
+  std::sort(sorted.begin(), sorted.end());
+  EXPECT_EQ(sorted, test::names(dir));
   EXPECT_EQ(test::read(dir / "branches.csv"), branches_csv(d()));
   EXPECT_EQ(test::read(dir / "special_points.csv"), special_points_csv(d()));
   EXPECT_EQ(test::read(dir / "shapes.csv"), shapes_csv(d()));
@@ -143,11 +147,12 @@ TEST_F(DiagramReport, WritesTheTablesFiguresAndScripts) {
 
 TEST_F(DiagramReport, SummaryCountsThePointsAndNamesTheFilesWritten) {
   const std::string points = std::to_string(d().point_count());
-  EXPECT_EQ(diagram_summary(d(), 1.25, "out", {.shapes = true}, true),
+  const std::vector<output::Figure> figures = {diagram_figure(d(), false, "diagram"), shapes_figure(d())};
+  EXPECT_EQ(diagram_summary(d(), 1.25, "out", output::written_files(figures, true)),
             "diagram: 6 branches (vertical state and 5 modes), " + points +
                 " points, 9 BP, 0 LP, 7 UZ in 1.25 s; wrote out/{branches.csv,special_points.csv,diagram.gp,diagram.png,"
                 "diagram.svg,diagram.pdf,shapes.csv,shapes.gp,shapes.png,shapes.svg,shapes.pdf}\n");
-  EXPECT_EQ(diagram_summary(d(), 2, "o", {}, false),
+  EXPECT_EQ(diagram_summary(d(), 2, "o", output::written_files({figures[0]}, false)),
             "diagram: 6 branches (vertical state and 5 modes), " + points +
                 " points, 9 BP, 0 LP, 7 UZ in 2 s; wrote o/{branches.csv,special_points.csv,diagram.gp}\n");
 }

@@ -83,7 +83,7 @@ TEST(StabilityCsv, MissingEigenvaluesLeaveEmptyColumns) {
 }
 
 TEST(StabilityReport, CountsTheFlaggedPointsAndTheUnstableRuns) {
-  const std::string md = stability_report(mode2_branch(), {}, two_eigenvalues());
+  const std::string md = stability_report(mode2_branch(), {}, two_eigenvalues(), true);
   EXPECT_NE(md.find("1 sweep point(s) carry warnings"), std::string::npos) << md;
   EXPECT_NE(md.find("| 8 | 8 | 0 |"), std::string::npos) << md;    // the stable run
   EXPECT_NE(md.find("| 10 | 12 | 1 |"), std::string::npos) << md;  // the unstable run
@@ -93,11 +93,47 @@ TEST(StabilityReport, CountsTheFlaggedPointsAndTheUnstableRuns) {
 TEST(StabilityReport, ListsTheFailedPoints) {
   auto branches = mode2_branch();
   branches[0].failures = {{7.5, "Newton stalled"}};
-  const std::string md = stability_report(branches, {}, two_eigenvalues());
+  const std::string md = stability_report(branches, {}, two_eigenvalues(), true);
   EXPECT_NE(md.find("| 2 | 7.5 | Newton stalled |"), std::string::npos) << md;
   const std::string summary = failure_summary(branches, "out");
   EXPECT_NE(summary.find("1 of 4 sweep points did not converge (mode 2 at alpha 7.5)"), std::string::npos) << summary;
   EXPECT_EQ(failure_summary(mode2_branch(), "out"), "");
+}
+
+// Without rendered figures (--no-figures, or no gnuplot) report.md links the scripts, never a missing PNG;
+// without a paper case inside the sweep it says what would include each.
+TEST(StabilityReport, LinksOnlyFilesThatAreWritten) {
+  const std::string drawn = stability_report(mode2_branch(), {}, two_eigenvalues(), true);
+  EXPECT_NE(drawn.find("![diagram](diagram_stability.png)"), std::string::npos) << drawn;
+  const std::string md = stability_report(mode2_branch(), {}, two_eigenvalues(), false);
+  EXPECT_EQ(md.find(".png"), std::string::npos) << md;
+  EXPECT_NE(md.find("[diagram (gnuplot script)](diagram_stability.gp)"), std::string::npos) << md;
+  EXPECT_NE(md.find("None inside this sweep: mode 2 at alpha = 14.6789 needs --modes with 2 and --alpha-max >= "
+                    "14.6789; mode 3 at alpha = 40.7747"),
+            std::string::npos)
+      << md;
+}
+
+// Only the paper's cases of a traced mode at alpha <= alpha_max are computed (14.6789 for mode 2, 40.7747 for 3).
+TEST(PaperCases, OnlyThoseInsideTheSweep) {
+  const auto cases_of = [](std::vector<int> modes, double alpha_max) {
+    ancf::SweepOptions sweep;
+    sweep.modes = std::move(modes);
+    sweep.alpha_max = alpha_max;
+    std::vector<int> found;
+    for (const PaperCaseStability& c : analyze_paper_cases(sweep)) {
+      EXPECT_DOUBLE_EQ(c.result.alpha, c.paper.alpha());
+      EXPECT_EQ(c.result.mode, c.paper.mode);
+      found.push_back(c.paper.mode);
+    }
+    return found;
+  };
+  EXPECT_EQ(cases_of({0, 1, 2}, 10.0), std::vector<int>{});
+  EXPECT_EQ(cases_of({0, 1, 2}, 14.6), std::vector<int>{});
+  EXPECT_EQ(cases_of({0, 1, 2}, 50.0), std::vector<int>{2});
+  EXPECT_EQ(cases_of({0, 3}, 50.0), std::vector<int>{3});
+  EXPECT_EQ(cases_of({0, 1, 2, 3}, 40.0), std::vector<int>{2});
+  EXPECT_EQ(cases_of({0, 1, 2, 3}, 50.0), (std::vector<int>{2, 3}));
 }
 
 TEST(PointJson, SiValuesOnlyWithSiInput) {
