@@ -105,69 +105,97 @@ AxialElement<Dim>::AxialElement(double axial_stiffness, double h, const Discreti
     : axial_stiffness_(axial_stiffness) {
   d.validate();
   const QuadratureRule rule = gauss_legendre(d.axial_quadrature_points);
-  const int n = static_cast<int>(rule.xi.size());
-  weight_.resize(n);
-  for (int g = 0; g < n; ++g) {
-    slope_functions_.push_back(hermite_slopes(rule.xi[g], h));
+  points_ = static_cast<int>(rule.xi.size());
+  const bool pointwise = d.strain_degree == Discretization::kPointwiseStrain;
+  moments_ = pointwise ? points_ : d.strain_degree + 1;
+  slope_functions_.setZero();
+  weight_.setZero();
+  projection_.setZero();
+  moment_weight_.setZero();
+  moment_vectors_.setZero();
+  for (int g = 0; g < points_; ++g) {
+    const auto ds = hermite_slopes(rule.xi[g], h);
+    slope_functions_.col(g) = Eigen::Vector4d(ds[0], ds[1], ds[2], ds[3]);
     weight_[g] = rule.weight[g] * h;
   }
-  projection_.setIdentity(n, n);
-  if (d.strain_degree == Discretization::kPointwiseStrain) return;
-  projection_.setZero(n, n);
-  for (int g = 0; g < n; ++g) {
-    for (int p = 0; p < n; ++p) {
-      for (int k = 0; k <= d.strain_degree; ++k) {
-        projection_(g, p) += (2 * k + 1) * shifted_legendre(k, rule.xi[g]) * shifted_legendre(k, rule.xi[p]) *
-                             rule.weight[p];
+  for (int j = 0; j < moments_; ++j) {
+    moment_weight_[j] = pointwise ? weight_[j] : (2 * j + 1) * h;
+    for (int g = 0; g < points_; ++g) {
+      moment_vectors_(g, j) = pointwise ? (g == j ? 1.0 : 0.0) : rule.weight[g] * shifted_legendre(j, rule.xi[g]);
+    }
+  }
+  if (pointwise) {
+    projection_.topLeftCorner(points_, points_).setIdentity();
+  } else {  // Pi = W^-1 sum_j c_j v_j v_j^T, the L2 projection onto the Legendre polynomials up to the degree
+    for (int g = 0; g < points_; ++g) {
+      for (int p = 0; p < points_; ++p) {
+        for (int k = 0; k < moments_; ++k) {
+          projection_(g, p) += (2 * k + 1) * shifted_legendre(k, rule.xi[g]) * shifted_legendre(k, rule.xi[p]) *
+                               rule.weight[p];
+        }
       }
     }
+  }
+  for (int j = 0; j < kMaxPoints; ++j) {
+    moment_slopes_[j] = moment_vectors_.col(j).asDiagonal() * slope_functions_.transpose();
+  }
+  for (int g = 0; g < kMaxPoints; ++g) {
+    slope_products_[g] = slope_functions_.col(g) * slope_functions_.col(g).transpose();
   }
 }
 
 template <int Dim>
-typename AxialElement<Dim>::StrainState AxialElement<Dim>::evaluate(const Coordinates& e) const {
-  const int n = points();
-  StrainState st;
-  st.pointwise.resize(n);
-  st.gradients.resize(4 * Dim, n);
-  for (int g = 0; g < n; ++g) {
-    const auto& ds = slope_functions_[g];
-    Eigen::Matrix<double, Dim, 1> r = Eigen::Matrix<double, Dim, 1>::Zero();
-    for (int k = 0; k < 4; ++k) r += ds[k] * e.template segment<Dim>(k * Dim);
-    st.pointwise[g] = 0.5 * (r.squaredNorm() - 1.0);
-    for (int k = 0; k < 4; ++k) st.gradients.col(g).template segment<Dim>(k * Dim) = ds[k] * r;
-  }
-  st.projected = projection_ * st.pointwise;
-  return st;
+typename AxialElement<Dim>::PointSlopes AxialElement<Dim>::slopes_at_points(const Coordinates& e) const {
+  // e = {r1, r1', r2, r2'} is, column by column, the Dim x 4 matrix of the nodal blocks.
+  return Eigen::Map<const Eigen::Matrix<double, Dim, 4>>(e.data()) * slope_functions_;
+}
+
+template <int Dim>
+typename AxialElement<Dim>::PointVector AxialElement<Dim>::pointwise_strains(const PointSlopes& r) const {
+  return 0.5 * (r.colwise().squaredNorm().transpose().array() - 1.0);
 }
 
 template <int Dim>
 Eigen::VectorXd AxialElement<Dim>::strains(const Coordinates& e) const {
-  return evaluate(e).projected;
+  return (projection_ * pointwise_strains(slopes_at_points(e))).head(points_);
 }
 
 template <int Dim>
 double AxialElement<Dim>::energy(const Coordinates& e) const {
-  const StrainState st = evaluate(e);
-  return 0.5 * axial_stiffness_ * (weight_.array() * st.pointwise.array() * st.projected.array()).sum();
+  const PointVector eps = pointwise_strains(slopes_at_points(e));
+  const PointVector projected = projection_ * eps;
+  return 0.5 * axial_stiffness_ * (weight_.array() * eps.array() * projected.array()).sum();
 }
 
 template <int Dim>
 typename AxialElement<Dim>::Coordinates AxialElement<Dim>::force(const Coordinates& e) const {
-  const StrainState st = evaluate(e);
-  return axial_stiffness_ * st.gradients * (weight_.array() * st.projected.array()).matrix();
+  const PointSlopes r = slopes_at_points(e);
+  const PointVector eps = pointwise_strains(r);
+  MomentGradient f = MomentGradient::Zero();
+  for (int j = 0; j < moments_; ++j) {
+    f += (moment_weight_[j] * moment_vectors_.col(j).dot(eps)) * (r * moment_slopes_[j]);
+  }
+  Coordinates out;
+  Eigen::Map<MomentGradient>(out.data()) = axial_stiffness_ * f;
+  return out;
 }
 
 template <int Dim>
 typename AxialElement<Dim>::Matrix AxialElement<Dim>::tangent(const Coordinates& e) const {
-  const StrainState st = evaluate(e);
-  const Gradients projected_gradients = st.gradients * projection_.transpose();
-  Matrix k = axial_stiffness_ * projected_gradients * weight_.asDiagonal() * st.gradients.transpose();
-  Eigen::Matrix4d geometric = Eigen::Matrix4d::Zero();
-  for (int g = 0; g < points(); ++g) {
-    const Eigen::Vector4d ds(slope_functions_[g].data());
-    geometric += axial_stiffness_ * weight_[g] * st.projected[g] * ds * ds.transpose();
+  const PointSlopes r = slopes_at_points(e);
+  const PointVector eps = pointwise_strains(r);
+  Matrix k = Matrix::Zero();
+  PointVector weighted_moments = PointVector::Zero();  // EA c_j m_j
+  for (int j = 0; j < moments_; ++j) {
+    const MomentGradient dm = r * moment_slopes_[j];
+    const Eigen::Map<const Coordinates> u(dm.data());
+    weighted_moments[j] = axial_stiffness_ * moment_weight_[j] * moment_vectors_.col(j).dot(eps);
+    k.noalias() += (axial_stiffness_ * moment_weight_[j]) * u * u.transpose();
   }
+  // EA w_g eps_bar_g = EA sum_j c_j m_j v_j,g.
+  const PointVector point_tensions = moment_vectors_ * weighted_moments;
+  Eigen::Matrix4d geometric = Eigen::Matrix4d::Zero();
+  for (int g = 0; g < points_; ++g) geometric += point_tensions[g] * slope_products_[g];
   for (int a = 0; a < 4; ++a) {
     for (int b = 0; b < 4; ++b) {
       k.template block<Dim, Dim>(a * Dim, b * Dim).diagonal().array() += geometric(a, b);

@@ -44,9 +44,14 @@ QuadratureRule gauss_legendre(int points);
 
 // Axial part of the element: U = 1/2 EA integral eps_bar^2 dp with the Green strain eps = (r'.r' - 1) / 2
 // or its projection eps_bar = Pi eps (see Discretization), on the Gauss points of the discretization.
-// Because the discrete projection is W-orthogonal (W: the weights), U = 1/2 EA eps^T W Pi eps and
-//   dU/de = EA sum_g w_g eps_bar_g d eps_g,   d eps_g / de = s_i'(p_g) r'(p_g),
-//   d^2U/de^2 = EA sum_g w_g (d eps_bar_g (d eps_g)^T + eps_bar_g s_i' s_j' I)   (symmetric).
+// Because the discrete projection is W-orthogonal (W: the weights), U = 1/2 EA eps^T W Pi eps, and W Pi is a
+// constant symmetric matrix of low rank: sum_j c_j v_j v_j^T over the Legendre moments j <= degree
+// (v_j = omega L_j at the points, c_j = (2 j + 1) h), or W itself for the pointwise strain (v_j unit vectors,
+// c_j = w_j). With the strain moments m_j = v_j^T eps, U = 1/2 EA sum_j c_j m_j^2, so
+//   dU/de = EA sum_j c_j m_j dm_j,   dm_j = sum_g v_j,g s'(p_g) (x) r'(p_g),
+//   d^2U/de^2 = EA sum_j c_j dm_j dm_j^T + EA sum_g w_g eps_bar_g s'(p_g) s'(p_g)^T (x) I   (symmetric):
+// the material tangent is a sum of degree + 1 outer products, which the Newton loops of statics and
+// dynamics evaluate for every element in every iteration.
 template <int Dim>
 class AxialElement {
  public:
@@ -55,29 +60,35 @@ class AxialElement {
 
   AxialElement(double axial_stiffness, double h, const Discretization& d);
 
-  int points() const { return static_cast<int>(weight_.size()); }
+  int points() const { return points_; }
   // The strain the energy uses (projected or pointwise) at each Gauss point.
   Eigen::VectorXd strains(const Coordinates& e) const;
+  // From eps^T W Pi eps, independently of the moments that force and tangent use.
   double energy(const Coordinates& e) const;
   Coordinates force(const Coordinates& e) const;
   Matrix tangent(const Coordinates& e) const;
 
  private:
+  // Every point-indexed array has kMaxPoints entries; the points beyond the rule's carry zero slopes and
+  // zero weights, so they add exact zeros and every product has a fixed size.
   static constexpr int kMaxPoints = 5;
-  using PointVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxPoints, 1>;
-  using Gradients = Eigen::Matrix<double, 4 * Dim, Eigen::Dynamic, 0, 4 * Dim, kMaxPoints>;
-  // Pointwise strains, their gradients (columns) and the strains the energy uses, at the Gauss points.
-  struct StrainState {
-    PointVector pointwise;
-    Gradients gradients;
-    PointVector projected;
-  };
-  StrainState evaluate(const Coordinates& e) const;
+  using PointVector = Eigen::Matrix<double, kMaxPoints, 1>;
+  using PointSlopes = Eigen::Matrix<double, Dim, kMaxPoints>;  // r'(p_g), column by point
+  using MomentGradient = Eigen::Matrix<double, Dim, 4>;   // dm_j, column k: the block of e_k
+  PointSlopes slopes_at_points(const Coordinates& e) const;
+  PointVector pointwise_strains(const PointSlopes& r) const;
 
   double axial_stiffness_;
-  std::vector<std::array<double, 4>> slope_functions_;  // s_k' at each point
-  PointVector weight_;                                  // Gauss weight times h
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxPoints, kMaxPoints> projection_;  // Pi
+  int points_;
+  int moments_;                                      // degree + 1, or the points for the pointwise strain
+  Eigen::Matrix<double, 4, kMaxPoints> slope_functions_;  // s_k'(p_g), column by point
+  PointVector weight_;                               // Gauss weight times h
+  Eigen::Matrix<double, kMaxPoints, kMaxPoints> projection_;  // Pi
+  Eigen::Matrix<double, kMaxPoints, 1> moment_weight_;        // c_j
+  Eigen::Matrix<double, kMaxPoints, kMaxPoints> moment_vectors_;  // v_j, column by moment
+  // Entry (g, k) of moment j: v_j,g s_k'(p_g), so that dm_j = slopes_at_points(e) * moment_slopes_[j].
+  std::array<Eigen::Matrix<double, kMaxPoints, 4>, kMaxPoints> moment_slopes_;
+  std::array<Eigen::Matrix4d, kMaxPoints> slope_products_;  // s'(p_g) s'(p_g)^T
 };
 
 extern template class AxialElement<2>;

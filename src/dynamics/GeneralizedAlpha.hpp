@@ -65,7 +65,11 @@ class GeneralizedAlpha {
   const MechanicalSystem& system_;
   GeneralizedAlphaOptions options_;
   double alpha_m_, alpha_f_, beta_, gamma_;
-  Eigen::SimplicialLDLT<SparseMatrix> symmetric_solver_;
+  // In the natural order: the coordinates are numbered along the chain, so the matrix is banded and fills
+  // nothing outside its band, and the upper triangle of the column-major matrix is factorized where it
+  // lies (a fill-reducing ordering, or the lower triangle, would copy the matrix into a permuted one in
+  // every Newton iteration).
+  Eigen::SimplicialLDLT<SparseMatrix, Eigen::Upper, Eigen::NaturalOrdering<int>> symmetric_solver_;
   Eigen::SparseLU<SparseMatrix> gyroscopic_solver_;  // used when system_.gyroscopic() is set
   Eigen::Index analyzed_nonzeros_ = -1;
   double mass_coefficient_ = 0.0;  // c in the last Newton matrix c M + (1 - alpha_f) K

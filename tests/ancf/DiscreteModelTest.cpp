@@ -105,7 +105,14 @@ TYPED_TEST(DiscreteModel, StaticsFindTheShootingFormInTheirDimension) {
     const Eigen::VectorXd g = model.rotation_generator(s.q);
     const Eigen::VectorXd kg = model.tangent_stiffness(s.q) * g;
     const Eigen::VectorXd mg = model.mass() * g;
-    EXPECT_LT(kg.norm(), 1e-6 * mg.norm());  // K g = 0 to the statics' round-off, next to M g
+    // The residual turns with the chain, R(rot q) = rot R(q), so K g = J R at every q: the tangent's
+    // derivative along the rotation holds to round-off, and at the statics' solution K g vanishes with the
+    // residual, which the solver left below its tolerance (how far below depends on its last step).
+    const Eigen::VectorXd jr = model.rotation_generator(model.static_residual(s.q));
+    EXPECT_LT((kg - jr).norm(), 1e-9 * mg.norm());
+    const auto& c = model.chain();
+    const double force_scale = c.density * c.length * (c.gravity + c.omega * c.omega * c.length);
+    EXPECT_LE(jr.lpNorm<Eigen::Infinity>(), s.residual * force_scale * (1.0 + 1e-12));
   }
 }
 

@@ -154,9 +154,11 @@ expect "lumped sweep: mode 2's window as the ANCF cable's" awk -F, '
 expect "lumped sweep report names the beads" grep -qF "400 beads (lumped chain)" "$work/lumped/report.md"
 
 # A coarse mesh ends (a 16-element sweep of modes 1-5 was reported to hang; measured: 19 s on one thread to
-# alpha 60, 43 s to alpha 200): within 120 s, exit 3 naming the states whose statics fail (mode 5 near
-# alpha 56, whose turns 16 elements cannot follow, and next to alpha_5).
-limit=120 check "16-element sweep of modes 1-5 ends" 3 "did not converge \(mode 5 at alpha 55\.7381 55\.9701 56\.2072\)" -- \
+# alpha 60, 43 s to alpha 200): within 120 s, exit 3 naming the state whose statics fail (mode 5 at its
+# first sample, below the discrete branch point alpha_5^h = 55.7391; the next two, at 55.97 and 56.21,
+# failed too before the element's tangent was evaluated from its strain moments, and now lie on the branch,
+# y_free / sqrt(alpha - alpha_5^h) = 0.0112 as at 56.44).
+limit=120 check "16-element sweep of modes 1-5 ends" 3 "did not converge \(mode 5 at alpha 55\.7381\)" -- \
   stability --3d --modes 1-5 --alpha-max 60 --elements 16 --quiet --no-figures --out "$work/coarse"
 
 # Near the branch points (1e-9 to 1e-3 relative above alpha_n, modes 1-3, both models): a verdict with the

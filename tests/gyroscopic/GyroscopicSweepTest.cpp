@@ -88,8 +88,13 @@ FlutterWindow expect_refinement_finds_the_window(int mode, double alpha_max, dou
   EXPECT_EQ(c.branches[0].windows.size(), 1u);
   if (f.branches[0].windows.size() != 1 || c.branches[0].windows.size() != 1) return {};
   EXPECT_GT(c.branches[0].refined_states, 0);
-  EXPECT_NEAR(c.branches[0].windows[0].alpha_start, f.branches[0].windows[0].alpha_start, 1e-4);
-  EXPECT_NEAR(c.branches[0].windows[0].alpha_end, f.branches[0].windows[0].alpha_end, 1e-4);
+  // Each sweep reports the midpoint of a bracket of 1e-4, within 5e-5 of where its verdicts change, and
+  // where they change moves by up to the 5e-5 that FlutterWindowEdgesAreVerifiedByDirectStates allows a
+  // direct state: each state's statics start from other neighbours, and the stiff axial part turns their
+  // round-off into eigenvalue changes of order 1e-5 (mode 4's window end: 1.04e-4 apart measured).
+  constexpr double kAgreement = 1.5e-4;
+  EXPECT_NEAR(c.branches[0].windows[0].alpha_start, f.branches[0].windows[0].alpha_start, kAgreement);
+  EXPECT_NEAR(c.branches[0].windows[0].alpha_end, f.branches[0].windows[0].alpha_end, kAgreement);
   return f.branches[0].windows[0];
 }
 
