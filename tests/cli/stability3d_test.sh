@@ -154,9 +154,11 @@ expect "lumped sweep: mode 2's window as the ANCF cable's" awk -F, '
 expect "lumped sweep report names the beads" grep -qF "400 beads (lumped chain)" "$work/lumped/report.md"
 
 # A coarse mesh ends (a 16-element sweep of modes 1-5 was reported to hang; measured: 19 s on one thread to
-# alpha 60, 43 s to alpha 200): within 120 s, exit 3 naming the states whose statics fail (mode 5 near
-# alpha 56, whose turns 16 elements cannot follow; the state next to the branch point is reached since it
-# is placed above the mesh's own alpha_5^h, 6e-3 above alpha_5).
+# alpha 60, 43 s to alpha 200): within 120 s, exit 3 naming the states whose statics fail. The state next
+# to the branch point lies above the mesh's own alpha_5^h = 55.7391 and converges; the first two uniform
+# samples, at 55.97 and 56.21, fail: the amplitude-constrained Newton from the onset start is sensitive
+# there to the last bits of the start's scaling (the continuum radius or the start's own, equal to 1e-12,
+# reach 55.97 or not).
 limit=120 check "16-element sweep of modes 1-5 ends" 3 "did not converge \(mode 5 at alpha 55\.9701 56\.2072\)" -- \
   stability --3d --modes 1-5 --alpha-max 60 --elements 16 --quiet --no-figures --out "$work/coarse"
 
