@@ -117,9 +117,10 @@ check "stability points 0" 2 "--points: 0 is out of range" -- stability --modes 
 check "stability modes 3-1" 2 "--modes: '3-1' is not a range of modes" -- stability --modes 3-1
 check "stability alpha-max 0" 2 "--alpha-max: 0 is out of range; valid: 0 < alpha-max <= 1e4" -- stability --modes 1 --alpha-max 0
 check "stability omega-max large" 2 "--omega-max 1000 rad/s is out of range" -- stability --modes 1 --omega-max 1000
-# A point the statics cannot reach: exit 3 with advice the user can follow (here: the mesh is fine, so none
-# to more elements), and the internal continuation's failure at the same alpha not repeated.
-check "stability near alpha_10 unreachable" 3 "did not converge. The mesh follows the shape \\(at most 0.08 rad per element\\); this point is beyond what the statics solver reaches. Continued along the branch from alpha_10 in 25 steps, it failed at alpha itself as well, the same way.$" -- stability --alpha 234.854398147292 --mode 10 --elements 256
+# Mode 10 at alpha_10 (1 + 1e-3) on 256 elements, once beyond the statics (exit 3 with advice), is reached
+# since the statics take a Newton step even from a start within their round-off floor: its 9 unstable
+# directions (Spectra and the LDL^T inertia agree) and the continuum's free-end radius within 1e-3.
+check "stability near alpha_10 reached" 0 '"inertia_unstable_count": 9,' -- stability --alpha 234.854398147292 --mode 10 --elements 256 --json
 check "stability point and sweep" 2 "--mode excludes --modes" -- stability --mode 1 --modes 1-2
 check "stability sweep ignores alpha" 2 "--alpha excludes --modes" -- stability --modes 1 --alpha 5
 check "stability point ignores out" 2 "excludes --out" -- stability --mode 1 --alpha 5 --out "$work/x"
