@@ -1,5 +1,6 @@
 #include "dynamics/GeneralizedAlpha.hpp"
 
+#include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -103,21 +104,18 @@ void GeneralizedAlpha::assemble_effective(const Vector& q_f, double gyroscopic_c
 }
 
 void GeneralizedAlpha::factorize(double h) {
-  const bool gyroscopic = system_.gyroscopic() != nullptr;
-  if (analyzed_nonzeros_ != effective_.nonZeros()) {
-    if (gyroscopic) {
-      gyroscopic_solver_.analyzePattern(effective_);
-    } else {
-      symmetric_solver_.analyzePattern(effective_);
-    }
-    analyzed_nonzeros_ = effective_.nonZeros();
-  }
-  if (gyroscopic) {
-    gyroscopic_solver_.factorize(effective_);
+  bool factorized = false;
+  if (system_.gyroscopic() == nullptr) {
+    factorized = symmetric_solver_.factorize(effective_);
   } else {
-    symmetric_solver_.factorize(effective_);
+    if (analyzed_nonzeros_ != effective_.nonZeros()) {
+      gyroscopic_solver_.analyzePattern(effective_);
+      analyzed_nonzeros_ = effective_.nonZeros();
+    }
+    gyroscopic_solver_.factorize(effective_);
+    factorized = gyroscopic_solver_.info() == Eigen::Success;
   }
-  if ((gyroscopic ? gyroscopic_solver_.info() : symmetric_solver_.info()) != Eigen::Success) {
+  if (!factorized) {
     std::ostringstream m;
     m << "generalized-alpha: the effective matrix is singular at step h = " << h
       << "; try a smaller --max-step";
@@ -126,7 +124,7 @@ void GeneralizedAlpha::factorize(double h) {
 }
 
 Vector GeneralizedAlpha::solve(const Vector& rhs) const {
-  return system_.gyroscopic() != nullptr ? Vector(gyroscopic_solver_.solve(rhs)) : Vector(symmetric_solver_.solve(rhs));
+  return system_.gyroscopic() != nullptr ? Vector(gyroscopic_solver_.solve(rhs)) : symmetric_solver_.solve(rhs);
 }
 
 NewtonReport GeneralizedAlpha::step(const State& c, double h, State& next) {

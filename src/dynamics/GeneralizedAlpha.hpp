@@ -8,11 +8,11 @@
 // c M + c_v G + (1 - alpha_f) K has a fixed sparsity pattern, so its symbolic factorization is computed
 // once, and it is assembled in place on that pattern (the union of those of K, M and G) with the same
 // operations as the sum of the three matrices, so the numbers do not depend on how it is stored. It is
-// symmetric (LDL^T) unless the system has gyroscopic forces G (then LU).
-#include <Eigen/SparseCholesky>
+// symmetric (a band LDL^T) unless the system has gyroscopic forces G (then sparse LU).
 #include <Eigen/SparseLU>
 #include <vector>
 
+#include "dynamics/BandLdlt.hpp"
 #include "dynamics/MechanicalSystem.hpp"
 
 namespace helicoseir::dynamics {
@@ -65,13 +65,9 @@ class GeneralizedAlpha {
   const MechanicalSystem& system_;
   GeneralizedAlphaOptions options_;
   double alpha_m_, alpha_f_, beta_, gamma_;
-  // In the natural order: the coordinates are numbered along the chain, so the matrix is banded and fills
-  // nothing outside its band, and the upper triangle of the column-major matrix is factorized where it
-  // lies (a fill-reducing ordering, or the lower triangle, would copy the matrix into a permuted one in
-  // every Newton iteration).
-  Eigen::SimplicialLDLT<SparseMatrix, Eigen::Upper, Eigen::NaturalOrdering<int>> symmetric_solver_;
+  BandLdlt symmetric_solver_;  // the coordinates run along the chain: the matrix is banded
   Eigen::SparseLU<SparseMatrix> gyroscopic_solver_;  // used when system_.gyroscopic() is set
-  Eigen::Index analyzed_nonzeros_ = -1;
+  Eigen::Index analyzed_nonzeros_ = -1;  // of the pattern gyroscopic_solver_ analyzed
   double mass_coefficient_ = 0.0;  // c in the last Newton matrix c M + (1 - alpha_f) K
   SparseMatrix stiffness_;         // K of the last iteration, its storage reused
   SparseMatrix effective_;         // the Newton matrix on the union pattern

@@ -1,2 +1,2 @@
-helicoseir_add_test(test_dynamics GeneralizedAlphaTest.cpp RotatingChainTest.cpp WorkEstimateTest.cpp
+helicoseir_add_test(test_dynamics BandLdltTest.cpp GeneralizedAlphaTest.cpp RotatingChainTest.cpp WorkEstimateTest.cpp
   SpatialSimulationTest.cpp)
