@@ -3,9 +3,9 @@
 #include <chrono>
 #include <iostream>
 #include <optional>
-#include <tuple>
 
 #include "cli/Commands.hpp"
+#include "cli/ModeRange.hpp"
 #include "cli/PhysicalInput.hpp"
 #include "cli/Validators.hpp"
 #include "common/AtomicFile.hpp"
@@ -30,26 +30,34 @@ struct DiagramOptions {
   std::string out = ".";
 };
 
-// The settings asked for, validated. validate() speaks of alpha; with rad/s input, the message also says
-// how the alpha values were obtained.
-continuation::DiagramSettings validated_settings(const DiagramOptions& o) {
+// The settings asked for, validated, the modes born above alpha-max left out (`skipped` says which).
+// validate() speaks of alpha; with rad/s input, the message also says how the alpha values were obtained.
+struct ValidatedDiagram {
+  continuation::DiagramSettings settings;
+  std::string skipped;
+};
+
+ValidatedDiagram validated_settings(const DiagramOptions& o) {
   continuation::DiagramSettings s = o.settings;
-  std::tie(s.first_mode, s.last_mode) = parse_mode_range(o.modes);
   if (o.omega_max) s.alpha_max = o.input.alpha_from_si("--omega-max", *o.omega_max);
   for (const double omega : o.at_omega) s.labels.push_back(o.input.alpha_from_si("--at-omega", omega));
   try {
+    const ExistingModes modes = existing_modes(o.modes, s.alpha_max);
+    s.first_mode = modes.first;
+    s.last_mode = modes.last;
     continuation::validate(s);
+    return {s, modes.skipped_note(s.alpha_max)};
   } catch (const InputError& e) {
     if (!o.omega_max && o.at_omega.empty()) throw;
     throw InputError(std::string(e.what()) + " (alpha = omega^2 l / g from the rad/s input, l = " +
                      format_number(o.input.scales.length) + " m, g = " + format_number(o.input.scales.gravity) +
                      " m/s^2)");
   }
-  return s;
 }
 
 int run_diagram(const DiagramOptions& o) {
-  const continuation::DiagramSettings settings = validated_settings(o);
+  const auto [settings, skipped] = validated_settings(o);
+  if (!skipped.empty()) std::cerr << "helicoseir: note: " << skipped << '\n';
   ensure_writable_directory(o.out);
   OutputRun outputs(o.out);
   const Progress progress(o.quiet);
@@ -73,11 +81,14 @@ void register_diagram(CLI::App& app, Action& action) {
   auto* cmd = app.add_subcommand("diagram",
                                  "Bifurcation diagram: vertical state, branch points, branches of the given modes "
                                  "traced by pseudo-arclength continuation, labelled points; CSV tables and figures");
-  cmd->add_option("--modes", options->modes, "modes to trace, N or N-M (default 1-5)")->check(mode_range(1, kMaxMode));
+  cmd->add_option("--modes", options->modes,
+                  "modes to trace, N or N-M (default 1-5); a mode born above --alpha-max is skipped with a note "
+                  "(exit 2 when every one is)")
+      ->check(mode_range(1, kMaxMode));
   auto* alpha_max = cmd->add_option("--alpha-max", options->settings.alpha_max,
-                                    "end of every branch, dimensionless alpha = omega^2 l / g; above alpha_M of "
-                                    "the last mode, at most 1e4 (default 200)")
-                        ->transform(number_in(0.0, kMaxAlpha, "alpha_M of the last mode < alpha-max <= 1e4"));
+                                    "end of every branch, dimensionless alpha = omega^2 l / g; above alpha_N of "
+                                    "the first mode N, at most 1e4 (default 200)")
+                        ->transform(number_in(0.0, kMaxAlpha, "alpha_N of the first mode < alpha-max <= 1e4"));
   auto* omega_max = cmd->add_option("--omega-max", options->omega_max,
                                     "end of every branch as omega in rad/s (> 0), with --length, --gravity")
                         ->transform(kPositive);

@@ -9,6 +9,7 @@
 
 #include "ancf/StabilitySweep.hpp"
 #include "cli/Commands.hpp"
+#include "cli/ModeRange.hpp"
 #include "cli/PhysicalInput.hpp"
 #include "cli/Validators.hpp"
 #include "common/AtomicFile.hpp"
@@ -129,16 +130,19 @@ int run_point(const StabilityOptions& o) {
   return 0;
 }
 
-// The vertical state and the modes of --modes.
-std::vector<int> sweep_modes(const StabilityOptions& o) {
-  const auto [first, last] = parse_mode_range(o.modes);
-  std::vector<int> modes{0};
-  for (int m = first; m <= last; ++m) modes.push_back(m);
-  return modes;
-}
-
 double sweep_alpha_max(const StabilityOptions& o) {
   return o.omega_max ? o.input.alpha_from_si("--omega-max", *o.omega_max) : o.alpha_max;
+}
+
+// The vertical state and the modes of --modes; a mode born above alpha-max stays in (report.md says so)
+// and is noted on stderr; exit 2 when none of them exists.
+std::vector<int> sweep_modes(const StabilityOptions& o) {
+  const ExistingModes existing = existing_modes(o.modes, sweep_alpha_max(o));
+  const std::string skipped = existing.skipped_note(sweep_alpha_max(o));
+  if (!skipped.empty()) std::cerr << "helicoseir: note: " << skipped << '\n';
+  std::vector<int> modes{0};
+  for (int m = existing.first; m <= existing.requested_last; ++m) modes.push_back(m);
+  return modes;
 }
 
 int run_sweep_in_space(const StabilityOptions& o) {
@@ -209,8 +213,9 @@ void register_stability(CLI::App& app, Action& action) {
                    ->transform(integer_in(0, kMaxMode));
   auto* modes =
       cmd->add_option("--modes", o->modes,
-                      "sweep: modes 'N' or 'N-M' (the vertical state is always included); the paper's cases "
-                      "(mode 2 at alpha = 14.6789, mode 3 at 40.7747) are analysed when inside --modes and --alpha-max")
+                      "sweep: modes 'N' or 'N-M' (the vertical state is always included); a mode born above "
+                      "--alpha-max is skipped with a note (exit 2 when every one is); the paper's cases (mode 2 at "
+                      "alpha = 14.6789, mode 3 at 40.7747) are analysed when inside --modes and --alpha-max")
           ->check(mode_range(1, kMaxMode));
   auto* alpha_max =
       cmd->add_option("--alpha-max", o->alpha_max, "sweep: largest alpha, 0 < alpha-max <= 1e4 (default 50)")

@@ -171,6 +171,12 @@ std::string branch_table(const gyroscopic::GyroscopicSweep& sweep) {
       << format_number(b->samples.back().alpha, 6) << " | " << b->samples.size() << " | " << count[Verdict::Stable] << " | " << count[Verdict::Flutter] << " | "
       << count[Verdict::Divergence] << " | " << counts << " |\n";
   }
+  for (const auto& b : sweep.branches) {  // the modes born above alpha-max, skipped
+    if (b.samples.empty() && b.failures.empty()) {
+      s << "\n" << branch_name(b.mode) << " exists only above alpha_" << b.mode << " = "
+        << format_number(b.alpha_start, 6) << ", beyond the sweep.\n";
+    }
+  }
   return s.str();
 }
 

@@ -92,8 +92,23 @@ check "diagram modes 0" 2 "--modes: 0 is out of range; valid: N or N-M" -- diagr
 check "diagram modes 1-" 2 "--modes: '1-' is not a range of modes" -- diagram --modes 1-
 check "diagram modes > 63" 2 "--modes: 1-64 is out of range; valid: N or N-M with 1 <= N <= M <= 63" -- diagram --modes 1-64
 check "stability modes > 63" 2 "--modes: 1-64 is out of range; valid: N or N-M with 1 <= N <= M <= 63" -- stability --modes 1-64
-check "diagram alpha-max abc" 2 "--alpha-max: 'abc' is not a number in decimal notation; valid: alpha_M" -- diagram --modes 1 --alpha-max abc
-check "diagram alpha-max < alpha_M" 2 "alpha-max = 5 is out of range: mode 2 needs alpha-max in \(alpha_2 = 7.6178" -- diagram --modes 2 --alpha-max 5
+check "diagram alpha-max abc" 2 "--alpha-max: 'abc' is not a number in decimal notation; valid: alpha_N of the first mode" -- diagram --modes 1 --alpha-max abc
+check "diagram alpha-max < alpha_N" 2 "alpha-max = 5 is out of range: mode 2 needs alpha-max in \(alpha_2 = 7.6178" -- diagram --modes 2 --alpha-max 5
+# One rule for diagram and both sweeps: a mode born above alpha-max is skipped with one note (alpha_5 = 55.7331),
+# exit 2 only when none of --modes exists there.
+for cmd in "diagram --modes 1-5" "stability --points 2 --modes 1-5" "stability --3d --modes 4-5"; do
+  check "$cmd --alpha-max 50: mode 5 skipped" 0 "note: mode 5 is born above alpha-max = 50 \(alpha_5 = 55.7331\): skipped" -- \
+    --no-figures $cmd --alpha-max 50 --out "$work/skip" --quiet
+  [[ $cmd == *--3d* ]] || check "$cmd --alpha-max 30: modes 4-5 skipped" 0 \
+    "note: modes 4-5 are born above alpha-max = 30 \(alpha_4 = 34.7601\)" -- --no-figures $cmd --alpha-max 30 --out "$work/skip" --quiet
+  check "$cmd --alpha-max 10: none exists" 2 "alpha-max = 10 is out of range: mode [14] needs alpha-max in \(alpha_[14] = " -- \
+    --no-figures ${cmd/--modes 1-5/--modes 4-5} --alpha-max 10 --out "$work/skip-none" --quiet
+done
+expect "skipped: nothing written when none exists" test ! -e "$work/skip-none"
+"$bin" --no-figures diagram --modes 1-5 --alpha-max 50 --out "$work/skip-diagram" --quiet >/dev/null 2>&1
+expect "skipped: the diagram has modes 1-4, no 5" test "$(awk -F, 'NR > 1 && !seen[$1]++ { printf "%s ", $1 }' "$work/skip-diagram/branches.csv")" = "0 1 2 3 4 "
+"$bin" --no-figures stability --points 2 --modes 4-5 --alpha-max 50 --out "$work/skip-sweep" --quiet >/dev/null 2>&1
+expect "skipped: report.md says so" grep -q "Exists only above alpha_5 = 55.7331, beyond the sweep" "$work/skip-sweep/report.md"
 check "diagram alpha-max > 1e4" 2 "1e5 is out of range; valid: .*<= 1e4" -- diagram --modes 1 --alpha-max 1e5
 check "diagram at abc" 2 "--at: 'x' is not a number in decimal notation; valid: > 0" -- diagram --modes 1 --alpha-max 5 --at 2,x
 check "diagram at below alpha_N" 2 "labelled alpha 1 is out of range: need alpha_1 = 1.4457" -- diagram --modes 1 --alpha-max 5 --at 1
@@ -247,7 +262,7 @@ expect "length +2.5e-3 is 0.0025" test "$("$bin" critical --modes 3 --length +2.
 # Mode ranges: N or N-M, decimal, 1 <= N <= M <= 63 (the modes born below alpha = 1e4).
 check "diagram modes 0-3" 2 "^helicoseir: --modes: 0-3 is out of range; valid: N or N-M with 1 <= N <= M <= 63 " -- diagram --modes 0-3
 check "diagram modes 3-1" 2 "^helicoseir: --modes: '3-1' is not a range of modes; valid: N or N-M with 1 <= N <= M <= 63 " -- diagram --modes 3-1
-check "diagram modes 010-012 is 10-12" 2 "alpha-max = 5 is out of range: mode 12 needs alpha-max in \(alpha_12 = " -- diagram --modes 010-012 --alpha-max 5
+check "diagram modes 010-012 is 10-12" 2 "alpha-max = 5 is out of range: mode 10 needs alpha-max in \(alpha_10 = .*none of --modes 010-012" -- diagram --modes 010-012 --alpha-max 5
 check "diagram modes 7" 2 "mode 7 needs alpha-max" -- diagram --modes 7 --alpha-max 5
 check "diagram modes 63" 2 "mode 63 needs alpha-max in \(alpha_63 = 9715.60854395304, 10000\]" -- diagram --modes 63 --alpha-max 5
 # A value arrives in the option as the very double its text names, not a neighbour: CLI11 reads the text
