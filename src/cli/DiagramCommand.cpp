@@ -5,7 +5,6 @@
 #include <optional>
 
 #include "cli/Commands.hpp"
-#include "cli/ModeRange.hpp"
 #include "cli/PhysicalInput.hpp"
 #include "cli/Validators.hpp"
 #include "common/AtomicFile.hpp"
@@ -14,6 +13,7 @@
 #include "common/Limits.hpp"
 #include "common/Progress.hpp"
 #include "report/DiagramReport.hpp"
+#include "report/ModeRange.hpp"
 
 namespace helicoseir::cli {
 
@@ -42,7 +42,8 @@ ValidatedDiagram validated_settings(const DiagramOptions& o) {
   if (o.omega_max) s.alpha_max = o.input.alpha_from_si("--omega-max", *o.omega_max);
   for (const double omega : o.at_omega) s.labels.push_back(o.input.alpha_from_si("--at-omega", omega));
   try {
-    const ExistingModes modes = existing_modes(o.modes, s.alpha_max);
+    const auto [first, last] = parse_mode_range(o.modes);
+    const report::ExistingModes modes = report::existing_modes(first, last, s.alpha_max);
     s.first_mode = modes.first;
     s.last_mode = modes.last;
     continuation::validate(s);

@@ -1,6 +1,7 @@
 // `helicoseir simulate`: the rotating-frame dynamics of the ANCF chain started at an equilibrium form, in the
 // plane (paper section 4, Figs. 4 and 5) or in space (--3d); its files are built in report/SimulationReport.
 #include <iostream>
+#include <optional>
 #include <string>
 
 #include "chain/PaperCases.hpp"
@@ -27,7 +28,7 @@ struct SimulateOptions {
   double time = 3.0;            // s
   double damping = chain::kPaperChain.damping;  // gamma, 1/s
   int elements = 32;
-  double perturb = 0.0;         // fraction of l along the most unstable eigenvector; 0: the paper's start
+  std::optional<double> perturb;  // fraction of l along the most unstable eigenvector; none: the paper's start
   StiffnessInput stiffness;     // --ea, --density; default: the paper's chain
   double frame_interval = 0.05; // s between the overlaid positions of frames.png
   bool gif = true;              // animation.gif
@@ -65,7 +66,7 @@ dynamics::ChainSimulationOptions run_options(const SimulateOptions& o) {
 
 dynamics::SpatialSimulationOptions space_options(const SimulateOptions& o) {
   const std::string direction = o.out_of_plane ? "--out-of-plane" : "--eigenvector";
-  if ((o.out_of_plane || o.eigenvector > 0) && o.perturb == 0.0) {
+  if ((o.out_of_plane || o.eigenvector > 0) && o.perturb.value_or(0.0) == 0.0) {
     throw InputError(direction + " needs --perturb EPS with EPS != 0; valid: -0.5 to 0.5 (a fraction of l)");
   }
   if (o.out_of_plane && o.eigenvector > 0) {
@@ -73,7 +74,7 @@ dynamics::SpatialSimulationOptions space_options(const SimulateOptions& o) {
   }
   dynamics::SpatialSimulationOptions r;
   r.run = run_options(o);
-  r.start = o.perturb == 0.0 ? dynamics::SpatialStart::Rest
+  r.start = !o.perturb        ? dynamics::SpatialStart::Rest
             : o.out_of_plane ? dynamics::SpatialStart::OutOfPlane
                              : dynamics::SpatialStart::Eigenvector;
   r.eigenvector = std::max(1, o.eigenvector);
@@ -142,7 +143,8 @@ void register_simulate(CLI::App& app, Action& action) {
   cmd->add_option("--elements", o->elements, "ANCF elements, 2 to 2000 (default 32)")->transform(integer_in(2, 2000));
   cmd->add_option("--perturb", o->perturb,
                   "start at the discrete equilibrium displaced by EPS * l along the most unstable eigenvector "
-                  "(max |y| = 1), -0.5 to 0.5; 0 (default): the paper's start, the shooting shape")
+                  "(max |y| = 1), -0.5 to 0.5; 0: exactly the discrete equilibrium; not given (default): the "
+                  "paper's start, the shooting shape")
       ->transform(number_from_to(-0.5, 0.5, "-0.5 to 0.5 (a fraction of l)"));
   add_stiffness_options(cmd, o->stiffness,
                         {.ea = "the paper's steel chain, EA = 1e5 N (E = 1e10 Pa, A = 1e-5 m^2), EA/(mu g l) = "

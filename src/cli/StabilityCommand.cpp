@@ -9,7 +9,6 @@
 
 #include "ancf/StabilitySweep.hpp"
 #include "cli/Commands.hpp"
-#include "cli/ModeRange.hpp"
 #include "cli/PhysicalInput.hpp"
 #include "cli/Validators.hpp"
 #include "common/AtomicFile.hpp"
@@ -23,6 +22,7 @@
 #include "report/GyroscopicReport.hpp"
 #include "report/GyroscopicSweepReport.hpp"
 #include "report/Json.hpp"
+#include "report/ModeRange.hpp"
 #include "report/StabilityReport.hpp"
 
 namespace helicoseir::cli {
@@ -42,7 +42,7 @@ struct StabilityOptions {
   bool three_d = false;              // the chain in space: the gyroscopic spectrum of the planar equilibrium
   std::string model = "ancf";        // --3d: the discretization, ancf or lumped (--elements: its beads)
   double damping = 0.0;              // --3d: gamma of D = gamma M, in sqrt(g/l), or 1/s with --omega
-  std::string eigenvectors;          // --3d: the listed eigenvectors' shapes as CSV into this file
+  std::string eigenvectors;          // one point: the listed eigenvectors' shapes as CSV into this file
   int threads = 0;                   // --3d sweep: branches computed at once (0: every core)
   double accuracy = ancf::seed_shooting_options().accuracy;  // of the shooting seed's y_free
   bool pointwise_strain = false;     // the locking-prone plain Green strain, for comparison
@@ -122,9 +122,13 @@ int run_point(const StabilityOptions& o) {
   if (o.three_d) return run_point_in_space(o);
   const report::StabilityReportSettings settings{.scales = o.input.scales, .analysis = analysis_options(o),
                                                  .si = si_input(o)};
+  if (!o.eigenvectors.empty()) ensure_writable_file(o.eigenvectors);
   const ancf::EquilibriumStability r = ancf::analyze_mode(o.input.resolved_alpha(), *o.mode, settings.analysis);
   refuse_locking(o, r);
   print_warnings(r.warnings);
+  if (!o.eigenvectors.empty()) {
+    write_file_atomically(o.eigenvectors, report::planar_eigenvector_csv(r, settings.analysis));
+  }
   const nlohmann::ordered_json j = report::point_json(r, settings);
   std::cout << (o.json ? report::dump(j) : report::text_table(j));
   return 0;
@@ -137,7 +141,8 @@ double sweep_alpha_max(const StabilityOptions& o) {
 // The vertical state and the modes of --modes; a mode born above alpha-max stays in (report.md says so)
 // and is noted on stderr; exit 2 when none of them exists.
 std::vector<int> sweep_modes(const StabilityOptions& o) {
-  const ExistingModes existing = existing_modes(o.modes, sweep_alpha_max(o));
+  const auto [first, last] = parse_mode_range(o.modes);
+  const report::ExistingModes existing = report::existing_modes(first, last, sweep_alpha_max(o));
   const std::string skipped = existing.skipped_note(sweep_alpha_max(o));
   if (!skipped.empty()) std::cerr << "helicoseir: note: " << skipped << '\n';
   std::vector<int> modes{0};
@@ -271,9 +276,10 @@ void register_stability(CLI::App& app, Action& action) {
                       ->transform(integer_in(1, 256))
                       ->needs(three_d);
   auto* eigenvectors = cmd->add_option("--eigenvectors", o->eigenvectors,
-                  "--3d: write the listed eigenvectors as CSV: k,re_lambda,im_lambda,s,x,y,z,dx_re,dy_re,dz_re,dx_im,"
-                  "dy_im,dz_im per node (mass-normalized, see README)")
-      ->needs(three_d);
+                  "one point: write the listed eigenvectors as CSV, one row per node: in the plane "
+                  "k,lambda,s,x,y,dx,dy,dx_unit,dy_unit (mass-normalized, and scaled to a largest nodal displacement "
+                  "of 1); with --3d k,re_lambda,im_lambda,s,x,y,z,dx_re,dy_re,dz_re,dx_im,dy_im,dz_im (mass-normalized); "
+                  "see docs/formats.md");
   cmd->add_flag("--pointwise-strain", o->pointwise_strain,
                 "use the plain Green strain with exact integration (locks at high EA; for comparison)");
   auto* json =

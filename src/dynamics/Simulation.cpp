@@ -111,8 +111,8 @@ void validate(const ChainSimulationOptions& o) {
     m << "damping gamma = " << o.damping << " is out of range: it must be >= 0 (1/time)";
     reject(m.str());
   }
-  if (!std::isfinite(o.perturbation) || std::abs(o.perturbation) > 0.5) {
-    m << "perturbation = " << o.perturbation << " is out of range: |EPS| <= 0.5 (a fraction of the length)";
+  if (o.perturbation && (!std::isfinite(*o.perturbation) || std::abs(*o.perturbation) > 0.5)) {
+    m << "perturbation = " << *o.perturbation << " is out of range: |EPS| <= 0.5 (a fraction of the length)";
     reject(m.str());
   }
   if (o.duration / o.sample_interval > o.limits.max_samples) {
@@ -224,8 +224,8 @@ ChainSimulation simulate_chain(const ChainSimulationOptions& o, const ProgressCa
   result.growth_rate_predicted = direction.lambda < 0.0 ? predicted_growth_rate(direction.lambda, o.damping)
                                                          : std::numeric_limits<double>::quiet_NaN();
 
-  const Vector q0 = o.perturbation != 0.0 ? Vector(result.start_equilibrium + (o.perturbation * l) * direction.shape)
-                                          : plain_start;
+  const Vector q0 = o.perturbation ? Vector(result.start_equilibrium + (*o.perturbation * l) * direction.shape)
+                                   : plain_start;
   GeneralizedAlpha stepper(system, o.stepper);
   State state = stepper.initial_state(0.0, q0, Vector::Zero(model.dof()));
 

@@ -8,6 +8,7 @@
 #include <functional>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "ancf/CableModel.hpp"
@@ -39,9 +40,9 @@ struct ChainSimulationOptions {
   int mode = 2;                 // equilibrium form the run starts from, >= 1
   double damping = 10.0;        // gamma of the Rayleigh force -gamma M e', 1/time
   double duration = 3.0;
-  // 0: the paper's start, the shooting shape as it is. Otherwise the discrete equilibrium of the start
-  // form displaced by perturbation * l along its most unstable eigenvector scaled to max |y| = 1.
-  double perturbation = 0.0;
+  // None: the paper's start, the shooting shape as it is. EPS: the discrete equilibrium of the start form
+  // displaced by EPS * l along its most unstable eigenvector scaled to max |y| = 1 (0: exactly the equilibrium).
+  std::optional<double> perturbation;
   double sample_interval = 0.01;  // output times
   // Strong high-frequency dissipation and a loose local tolerance on the node positions: the lateral
   // motion is slow and smooth. Tightening the tolerance a hundredfold moves the measured growth rate by

@@ -131,8 +131,8 @@ void validate_space(const SpatialSimulationOptions& o) {
     throw InputError("midpoint steps per sample = " + std::to_string(o.midpoint_steps_per_sample) +
                      " is out of range: 1 to 1000");
   }
-  if (o.start != SpatialStart::Rest && o.run.perturbation == 0.0) {
-    throw InputError("perturbation = 0 with a displaced start in space: give EPS != 0 (|EPS| <= 0.5)");
+  if (o.start != SpatialStart::Rest && !o.run.perturbation) {
+    throw InputError("no perturbation with a displaced start in space: give EPS (|EPS| <= 0.5; 0: the equilibrium)");
   }
 }
 
@@ -193,7 +193,7 @@ SpatialSimulation simulate_in_space(const SpatialSimulationOptions& options, con
                ? out_of_plane_direction(model, q_eq)
                : eigenvector_direction(model, q_eq, linear.eigenvectors, options.eigenvector);
   };
-  const Vector q0 = options.start == SpatialStart::Rest ? plain_start : Vector(q_eq + (o.perturbation * l) * direction());
+  const Vector q0 = options.start == SpatialStart::Rest ? plain_start : Vector(q_eq + (*o.perturbation * l) * direction());
   const bool midpoint = options.scheme == Scheme::Midpoint;
   result.scheme = options.scheme;
   GeneralizedAlpha stepper(system, midpoint ? options.midpoint : o.stepper);

@@ -185,7 +185,9 @@ bool render(const fs::path& dir, const std::vector<Figure>& figures) {
 std::vector<std::string> written_files(const std::vector<Figure>& figures, bool drawn) {
   std::vector<std::string> names;
   for (const Figure& f : figures) {
-    for (const DataFile& d : f.data) names.push_back(d.name);
+    for (const DataFile& d : f.data) {  // figures may share a data file: it is one file
+      if (std::find(names.begin(), names.end(), d.name) == names.end()) names.push_back(d.name);
+    }
     names.push_back(f.name + ".gp");
     if (!drawn) continue;
     for (const Terminal& t : kTerminals) names.push_back(f.name + t.extension);

@@ -7,6 +7,7 @@
 #include "python/Bindings.hpp"
 #include "python/Input.hpp"
 #include "report/Json.hpp"
+#include "report/ModeRange.hpp"
 #include "shooting/Nodes.hpp"
 
 namespace helicoseir::python {
@@ -82,8 +83,14 @@ py::object special_point_record(const continuation::DiagramSpecialPoint& p) {
 
 py::object diagram(const py::object& modes, double alpha_max, const std::vector<double>& at, double accuracy) {
   continuation::DiagramSettings settings;
-  std::tie(settings.first_mode, settings.last_mode) = mode_range(modes, 1, kMaxMode);
-  settings.alpha_max = number_in("--alpha-max", alpha_max, 0.0, kMaxAlpha, "alpha_M of the last mode < alpha-max <= 1e4");
+  const auto [first, last] = mode_range(modes, 1, kMaxMode);
+  settings.alpha_max = number_in("--alpha-max", alpha_max, 0.0, kMaxAlpha, "alpha_N of the first mode < alpha-max <= 1e4");
+  // The command line's rule: modes born above alpha-max are skipped, with a warning instead of its note.
+  const report::ExistingModes existing = report::existing_modes(first, last, settings.alpha_max);
+  settings.first_mode = existing.first;
+  settings.last_mode = existing.last;
+  const std::string skipped = existing.skipped_note(settings.alpha_max);
+  if (!skipped.empty()) py::module_::import("warnings").attr("warn")(skipped);
   for (const double a : at) settings.labels.push_back(number_above("--at", a, 0.0, "> 0"));
   settings.shooting.accuracy = number_in("--accuracy", accuracy, 0.0, 1.0, "0 < accuracy <= 1");
   continuation::validate(settings);

@@ -23,7 +23,7 @@ struct RunKeywords {
   long long mode;
   double time, damping;
   long long elements;
-  double perturb;
+  std::optional<double> perturb;
   StiffnessInput stiffness;
 };
 
@@ -33,7 +33,7 @@ dynamics::ChainSimulationOptions run_options(const RunKeywords& k, double alpha,
   r.duration = number_from_to("--time", k.time, 0.01, 1000.0, "0.01 to 1000 s");
   r.damping = number_from_to("--damping", k.damping, 0.0, 1000.0, "0 to 1000 1/s");
   r.elements = integer_in("--elements", k.elements, 2, 2000);
-  r.perturbation = number_from_to("--perturb", k.perturb, -0.5, 0.5, "-0.5 to 0.5 (a fraction of l)");
+  if (k.perturb) r.perturbation = number_from_to("--perturb", *k.perturb, -0.5, 0.5, "-0.5 to 0.5 (a fraction of l)");
   // As the command line: the paper's chain unless given, only EA / (mu g l) enters the motion.
   check_stiffness_keywords(k.stiffness);
   r.cable.density = k.stiffness.density.value_or(chain::kPaperChain.density);
@@ -84,7 +84,7 @@ py::object result_record(const dynamics::ChainSimulationOptions& run, const dyna
 }
 
 py::object simulate(std::optional<double> alpha, long long mode, std::optional<double> omega, double time,
-                    double length, double gravity, double damping, long long elements, double perturb,
+                    double length, double gravity, double damping, long long elements, std::optional<double> perturb,
                     std::optional<double> density, std::optional<double> ea) {
   const PhysicalScales s = scales(length, gravity);
   const double a = rotation_alpha(alpha, omega, s);
@@ -103,18 +103,19 @@ py::object simulate(std::optional<double> alpha, long long mode, std::optional<d
 void bind_simulation(py::module_& m) {
   m.def("simulate", &simulate, py::arg("alpha") = py::none(), py::arg("mode") = 2, py::kw_only(),
         py::arg("omega") = py::none(), py::arg("time"), py::arg("length") = 1.0, py::arg("gravity") = 9.81,
-        py::arg("damping") = chain::kPaperChain.damping, py::arg("elements") = 32, py::arg("perturb") = 0.0,
+        py::arg("damping") = chain::kPaperChain.damping, py::arg("elements") = 32, py::arg("perturb") = py::none(),
         py::arg("density") = py::none(), py::arg("ea") = py::none(),
         R"(simulate(alpha=None, mode=2, *, omega=None, time, length=1.0, gravity=9.81, damping=10.0, elements=32,
-         perturb=0.0, density=None, ea=None)
+         perturb=None, density=None, ea=None)
 
 The damped rotating-frame dynamics of the ANCF chain started at equilibrium form `mode`, as
 `helicoseir simulate` (paper Figs. 4 and 5), in SI units: the chain of length l (m) under gravity g (m/s^2)
 turning at omega (rad/s), or at alpha = omega^2 l / g.
 
 time: simulated time in s, 0.01 to 1000 (required). mode: start form, 1 to 1000, needs alpha > alpha_n.
-damping: Rayleigh gamma in 1/s, 0 to 1000. elements: 2 to 2000. perturb: start displaced by perturb * l
-along the most unstable eigenvector, -0.5 to 0.5 (0: the shooting shape, the paper's start). ea: EA/(mu g l),
+damping: Rayleigh gamma in 1/s, 0 to 1000. elements: 2 to 2000. perturb: start at the discrete equilibrium
+displaced by perturb * l along the most unstable eigenvector, -0.5 to 0.5 (0: exactly the equilibrium;
+None: the shooting shape, the paper's start). ea: EA/(mu g l),
 dimensionless, or EA in N with density (mu in kg/m, > 0); default the paper's steel chain (EA = 1e5 N,
 mu = 0.0785 kg/m); EA / (mu g l) must lie in 10 to 1e9.
 Returns a record with

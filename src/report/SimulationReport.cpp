@@ -126,7 +126,7 @@ std::string space_title(const dynamics::SpatialSimulationOptions& o) {
   if (o.start == dynamics::SpatialStart::Rest) {
     t << "start at rest";
   } else {
-    t << "start " << format_number(o.run.perturbation, 3) << " l along "
+    t << "start " << format_number(o.run.perturbation.value_or(0.0), 3) << " l along "
       << (o.start == dynamics::SpatialStart::OutOfPlane ? "the lowest out-of-plane mode"
                                                          : "eigenvector " + std::to_string(o.eigenvector));
   }
@@ -280,7 +280,7 @@ nlohmann::ordered_json run_keys(const dynamics::ChainSimulationOptions& run) {
   j["elements"] = run.elements;
   j["time_s"] = round_significant(run.duration);
   j["damping_1_s"] = round_significant(run.damping);
-  j["perturbation"] = round_significant(run.perturbation);
+  j["perturbation"] = run.perturbation ? nlohmann::ordered_json(round_significant(*run.perturbation)) : nullptr;
   j["density_kg_m"] = round_significant(run.cable.density);
   j["ea_N"] = round_significant(run.cable.axial_stiffness);
   return j;
@@ -506,7 +506,7 @@ std::string space_simulation_section(const std::filesystem::path& out, const sho
     const bool drawn = output::was_drawn(write_spatial_outputs(dir, o, r, {.gif = false}).written, "history");
     const auto rate = [](double v) { return std::isfinite(v) ? format_number(v, 4) + " 1/s" : std::string("none"); };
     md << "### " << run.title << "\n\n[summary.json](" << run.folder << "/summary.json): largest distance from the "
-       << "equilibrium " << format_number(r.max_distance / o.run.perturbation, 3) << " eps, growth rate predicted "
+       << "equilibrium " << format_number(r.max_distance / *o.run.perturbation, 3) << " eps, growth rate predicted "
        << rate(r.growth_rate_predicted) << ", measured " << rate(r.growth_rate_measured) << ", energy drift " << format_number(r.energy_drift, 2) << " of |E|.\n\n"
        << output::markdown_figure("history", std::string(run.folder) + "/history", drawn) << "\n\n"
        << output::markdown_figure("from above", std::string(run.folder) + "/top_view", drawn) << "\n\n";

@@ -372,6 +372,30 @@ std::string stability_csv(const std::vector<ancf::BranchStability>& branches, co
   return out.str();
 }
 
+std::string planar_eigenvector_csv(const ancf::EquilibriumStability& r, const ancf::AnalysisOptions& analysis) {
+  const auto model = ancf::make_model(r.alpha, analysis);
+  const auto equilibrium = model.node_positions(r.q);
+  std::ostringstream out;
+  out << "k,lambda,s,x,y,dx,dy,dx_unit,dy_unit\n";
+  for (Eigen::Index k = 0; k < r.modal.eigenvectors.cols(); ++k) {
+    Eigen::VectorXd v = r.modal.eigenvectors.col(k);
+    Eigen::Index largest = 0;
+    v.cwiseAbs().maxCoeff(&largest);
+    if (v(largest) < 0.0) v = -v;  // the solver's sign is arbitrary: one fixed for every run
+    // Positions are coordinates: the nodes of a vector of coordinates are its nodal displacements.
+    const auto nodes = model.node_positions(v);
+    double unit = 0.0;
+    for (const auto& node : nodes) unit = std::max(unit, node.norm());
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+      out << k + 1 << ',' << format_number(r.modal.eigenvalues[k]) << ','
+          << format_number(static_cast<double>(i) / r.elements) << ',' << format_number(equilibrium[i][0]) << ','
+          << format_number(equilibrium[i][1]) << ',' << format_number(nodes[i][0]) << ',' << format_number(nodes[i][1])
+          << ',' << format_number(nodes[i][0] / unit) << ',' << format_number(nodes[i][1] / unit) << '\n';
+    }
+  }
+  return out.str();
+}
+
 std::vector<PaperCaseStability> analyze_paper_cases(const ancf::SweepOptions& sweep) {
   std::vector<PaperCaseStability> cases;
   for (const chain::PaperCase& c : chain::kPaperCases) {

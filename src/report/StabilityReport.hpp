@@ -31,6 +31,11 @@ inline constexpr int kDefaultBeads = 400;
 
 // One equilibrium: eigenvalues in g/l; with SI input (settings.si) the SI values under "si".
 nlohmann::ordered_json point_json(const ancf::EquilibriumStability& point, const StabilityReportSettings& settings);
+// The listed eigenvectors of one equilibrium in the plane as CSV (stability --eigenvectors FILE): one row per
+// node and eigenvector, k,lambda,s,x,y,dx,dy,dx_unit,dy_unit: the nodal displacements mass-normalized
+// (v^T M v = 1 over all coordinates, slopes included; the largest component positive) and the same shape
+// scaled so that its largest nodal displacement is 1 (for plotting). `analysis` as the point was analysed with.
+std::string planar_eigenvector_csv(const ancf::EquilibriumStability& point, const ancf::AnalysisOptions& analysis);
 // The SI values of one equilibrium for the scales: omega, eigenvalues in 1/s^2, frequencies, divergence rates.
 nlohmann::ordered_json si_json(const ancf::EquilibriumStability& point, const PhysicalScales& scales);
 

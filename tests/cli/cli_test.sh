@@ -262,7 +262,7 @@ expect "length +2.5e-3 is 0.0025" test "$("$bin" critical --modes 3 --length +2.
 # Mode ranges: N or N-M, decimal, 1 <= N <= M <= 63 (the modes born below alpha = 1e4).
 check "diagram modes 0-3" 2 "^helicoseir: --modes: 0-3 is out of range; valid: N or N-M with 1 <= N <= M <= 63 " -- diagram --modes 0-3
 check "diagram modes 3-1" 2 "^helicoseir: --modes: '3-1' is not a range of modes; valid: N or N-M with 1 <= N <= M <= 63 " -- diagram --modes 3-1
-check "diagram modes 010-012 is 10-12" 2 "alpha-max = 5 is out of range: mode 10 needs alpha-max in \(alpha_10 = .*none of --modes 010-012" -- diagram --modes 010-012 --alpha-max 5
+check "diagram modes 010-012 is 10-12" 2 "alpha-max = 5 is out of range: mode 10 needs alpha-max in \(alpha_10 = .*none of --modes 10-12" -- diagram --modes 010-012 --alpha-max 5
 check "diagram modes 7" 2 "mode 7 needs alpha-max" -- diagram --modes 7 --alpha-max 5
 check "diagram modes 63" 2 "mode 63 needs alpha-max in \(alpha_63 = 9715.60854395304, 10000\]" -- diagram --modes 63 --alpha-max 5
 # A value arrives in the option as the very double its text names, not a neighbour: CLI11 reads the text

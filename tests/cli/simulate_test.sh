@@ -102,5 +102,25 @@ expect "3d: history has z" grep -q '^t_s,x_free_m,y_free_m,z_free_m,radius_free_
 check "3d eigenvector start" 0 '"start": "eigenvector 1"' -- simulate --omega 12 --mode 2 --no-gif --no-figures --quiet --out "$work/space1" --time 0.5 --elements 8 --3d --damping 0 --perturb 1e-4
 expect "3d: trajectory has z" grep -q '^t_s,p_m,x_m,y_m,z_m$' "$work/space/trajectory.csv"
 
+# --perturb 0 starts exactly at the discrete equilibrium: the first history row has no unstable amplitude and the
+# unstable form 2 stays within 1e-9 l of it for 0.3 s; the first trajectory's nodes are the equilibrium's nodes
+# as `stability --eigenvectors` writes them for the same chain (EA/(mu g l) from the summary, 8 elements), to
+# Newton's tolerance (1e-9 l). Without --perturb (the paper's start, the shooting shape) the amplitude is not 0.
+"$bin" simulate --alpha 14.6789 --mode 2 --elements 8 --time 0.3 --perturb 0 --no-gif --no-figures --quiet \
+  --out "$work/zero" >"$work/zero.json" 2>/dev/null
+expect "perturb 0: summary says 0" grep -q '"perturbation": 0,' "$work/zero.json"
+expect "perturb 0: first amplitude exactly 0" test "$(sed -n '2p' "$work/zero/history.csv" | cut -d, -f5)" = 0
+expect "perturb 0: stays there to round-off" awk -F, 'NR > 1 { a = $5 < 0 ? -$5 : $5; if (a > 1e-9) bad++ } END { exit bad > 0 }' "$work/zero/history.csv"
+ratio=$(sed -n 's/^ *"ea_over_mu_g_l": \([^,]*\),$/\1/p' "$work/zero.json")
+"$bin" stability --alpha 14.6789 --mode 2 --elements 8 --ea "$ratio" --eigenvalues 1 --eigenvectors "$work/eq.csv" >/dev/null 2>&1
+expect "perturb 0: first trajectory = the equilibrium's nodes" awk -F, '
+  FNR == 1 { next }
+  NR == FNR { if ($1 == 1) { x[$3 + 0] = $4; y[$3 + 0] = $5 }; next }
+  $1 == 0 && ($2 + 0) in x { n++; dx = $3 - x[$2 + 0]; dy = $4 - y[$2 + 0]; if (dx * dx + dy * dy > 1e-18) bad++ }
+  END { exit !(n == 9 && bad == 0) }' "$work/eq.csv" "$work/zero/trajectory.csv"
+"$bin" simulate --alpha 14.6789 --mode 2 --elements 8 --time 0.05 --no-gif --no-figures --quiet --out "$work/paper" >"$work/paper.json" 2>/dev/null
+expect "no --perturb: the paper's start, summary null" grep -q '"perturbation": null,' "$work/paper.json"
+expect "no --perturb: the shooting shape, off the equilibrium" test "$(sed -n '2p' "$work/paper/history.csv" | cut -d, -f5)" != 0
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -89,7 +89,18 @@ expect "eigenvectors header" test "$(head -1 "$work/vectors.csv")" = "k,re_lambd
 expect "eigenvectors rows" test "$(($(wc -l <"$work/vectors.csv") - 1))" -eq $((65 * 3))
 expect "eigenvectors top fixed" test "$(awk -F, '$4 == 0 && ($8 != 0 || $9 != 0 || $10 != 0 || $11 != 0 || $12 != 0 || $13 != 0)' "$work/vectors.csv" | wc -l)" -eq 0
 check "eigenvectors unwritable" 2 "cannot write" -- stability --3d --alpha 20 --mode 2 --eigenvectors /proc/none/v.csv
-check "eigenvectors without --3d" 2 "--eigenvectors requires --3d" -- stability --alpha 20 --mode 2 --eigenvectors "$work/v2.csv"
+# In the plane: a row per node and listed eigenvector, the negative eigenvalues those of the JSON's
+# unstable_count (form 3 at alpha = 40.7747: 2), the top fixed, the unit shape's largest node 1.
+"$bin" stability --omega 20 --mode 3 --eigenvalues 4 --eigenvectors "$work/v2.csv" --json >"$work/v2.json" 2>/dev/null
+expect "planar eigenvectors header" test "$(head -1 "$work/v2.csv")" = "k,lambda,s,x,y,dx,dy,dx_unit,dy_unit"
+expect "planar eigenvectors rows" test "$(($(wc -l <"$work/v2.csv") - 1))" -eq $((65 * 4))
+expect "planar eigenvectors: negative ones = unstable_count = 2" test \
+  "$(awk -F, 'NR > 1 && $2 < 0 && !seen[$1]++' "$work/v2.csv" | wc -l)" -eq "$(sed -n 's/^ *"unstable_count": \([0-9]*\),$/\1/p' "$work/v2.json")" -a \
+  "$(sed -n 's/^ *"unstable_count": \([0-9]*\),$/\1/p' "$work/v2.json")" -eq 2
+expect "planar eigenvectors top fixed" test "$(awk -F, '$3 == 0 && ($6 != 0 || $7 != 0)' "$work/v2.csv" | wc -l)" -eq 0
+expect "planar eigenvectors unit shape" awk -F, 'NR > 1 { r = sqrt($8 * $8 + $9 * $9); if (r > m[$1]) m[$1] = r }
+  END { for (k in m) if (m[k] < 1 - 1e-12 || m[k] > 1 + 1e-12) exit 1 }' "$work/v2.csv"
+check "planar eigenvectors unwritable" 2 "cannot write" -- stability --alpha 20 --mode 2 --eigenvectors /proc/none/v.csv
 
 # The sweep in space: modes 1-2 to alpha = 22 crosses mode 2's flutter window (about [19.388, 20.865], the
 # lumped model's bisection in tests/lumped to 1e-2); the files are identical for 1 and 2 threads; "wrote"

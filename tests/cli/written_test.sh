@@ -8,6 +8,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 source "$(dirname "$0")/checks.sh"
 
+# The names of the "wrote" line, sorted (a name listed twice stays twice: the folder has it once).
 listed() { sed -n 's/.*wrote [^{]*{\(.*\)}$/\1/p' "$1" | tr ',' '\n' | LC_ALL=C sort; }
 # The files of a folder, relative to it, subfolders included.
 files_in() { (cd "$1" && find . -type f | sed 's|^\./||' | LC_ALL=C sort); }
@@ -38,6 +39,7 @@ for flag in "" --no-figures; do
   run "diagram$tag" "$flag" diagram --modes 1-2 --alpha-max 10 --at 5 --onset
   run "compare$tag" "$flag" compare
   run "simulate$tag" "$flag" simulate --alpha 14.6789 --mode 2 --time 0.2 --elements 8
+  run "simulate-3d$tag" "$flag" simulate --3d --alpha 14.6789 --mode 2 --time 0.2 --elements 8
   run "stability$tag" "$flag" stability --modes 1-2 --alpha-max 10 --points 5
 done
 expect "figures drawn" test -s "$work/diagram/diagram.png" -a -s "$work/compare/comparison.svg" \

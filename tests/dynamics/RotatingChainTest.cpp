@@ -121,6 +121,35 @@ TEST_P(PaperCase, DampedEnergyDecreasesMonotonically) {
 
 INSTANTIATE_TEST_SUITE_P(SecondAndThirdForm, PaperCase, ::testing::Values(2, 3));
 
+// perturbation = 0: the run starts exactly at the discrete equilibrium (the first configuration is its
+// coordinates bit for bit, the first sample has no unstable amplitude), and the unstable form 2 (growth rate
+// about 7 1/s) stays there to round-off for 0.5 s: within 1e-9 l, where round-off of 1e-13 could grow e^3.5-fold.
+// The paper's start (no perturbation) is the shooting shape, off the discrete equilibrium by the
+// discretization error: its first amplitude is not zero.
+TEST(ChainSimulationStart, ZeroPerturbationStartsExactlyAtTheDiscreteEquilibrium) {
+  ChainSimulationOptions o = paper_case(2);
+  o.elements = 8;
+  o.duration = 0.5;
+  o.perturbation = 0.0;
+  const ChainSimulation r = simulate_chain(o);
+  ASSERT_FALSE(r.configurations.empty());
+  EXPECT_EQ(r.configurations.front().t, 0.0);
+  EXPECT_TRUE(r.configurations.front().q == r.start_equilibrium);
+  EXPECT_EQ(r.samples.front().unstable_amplitude, 0.0);
+  EXPECT_DOUBLE_EQ(r.samples.front().y_free, r.model->free_end_position(r.start_equilibrium)[1]);
+  double drift = 0.0;
+  for (const ChainSample& s : r.samples) drift = std::max(drift, std::abs(s.unstable_amplitude));
+  EXPECT_LT(drift, 1e-9);
+  EXPECT_LT(std::abs(r.samples.back().y_free - r.samples.front().y_free), 1e-9);
+  EXPECT_EQ(r.final_mode, 2);
+
+  o.perturbation.reset();
+  o.duration = 0.05;
+  const ChainSimulation paper = simulate_chain(o);
+  EXPECT_GT(std::abs(paper.samples.front().unstable_amplitude), 1e-9);
+  EXPECT_FALSE(paper.configurations.front().q == paper.start_equilibrium);
+}
+
 // The Coriolis force in space. Below alpha_1 the hanging chain's small lateral motion is, in the inertial
 // frame, that of a chain at rest: u = y + i z obeys a real, isotropic equation with frequencies W_k. Seen
 // from the rotating frame it is w = exp(-i omega t) u. Started in the rotating frame at rest from the

@@ -92,6 +92,13 @@ def test_diagram_takes_modes_as_the_command_line_does(modes):
     assert [b.mode for b in d.branches][-1] == 2
 
 
+# The command line's rule: a mode born above alpha-max (alpha_5 = 55.7331) is skipped, with its note as a warning.
+def test_diagram_skips_modes_born_above_alpha_max_as_the_command_line_does():
+    with pytest.warns(UserWarning, match=r"mode 5 is born above alpha-max = 50 \(alpha_5 = 55.7331\): skipped"):
+        d = helicoseir.diagram(modes=(1, 5), alpha_max=50.0)
+    assert [b.mode for b in d.branches] == [0, 1, 2, 3, 4]
+
+
 @pytest.mark.parametrize("alpha,mode", [(20.0, 2), (20.0, 0)])
 def test_planar_stability_agrees_with_the_command_line(cli, alpha, mode):
     r = helicoseir.stability(alpha=alpha, mode=mode, elements=24)
@@ -222,7 +229,7 @@ def messages_agree(cli, call, args):
     (lambda: helicoseir.solve(alpha=5.0, length=-1.0), ["solve", "--alpha", 5, "--length", -1]),
     (lambda: helicoseir.diagram(modes="0-3"), ["diagram", "--modes", "0-3"]),
     (lambda: helicoseir.diagram(modes="a"), ["diagram", "--modes", "a"]),
-    (lambda: helicoseir.diagram(modes=(1, 5), alpha_max=30.0), ["diagram", "--alpha-max", 30]),
+    (lambda: helicoseir.diagram(modes=(4, 5), alpha_max=30.0), ["diagram", "--modes", "4-5", "--alpha-max", 30]),
     (lambda: helicoseir.stability(alpha=5.0, mode=1, elements=0), ["stability", "--alpha", 5, "--mode", 1,
                                                                    "--elements", 0]),
     (lambda: helicoseir.stability(alpha=5.0, mode=64), ["stability", "--alpha", 5, "--mode", 64]),

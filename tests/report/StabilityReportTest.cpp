@@ -2,11 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <algorithm>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "ancf/EquilibriumStability.hpp"
 #include "chain/PaperCases.hpp"
 
 namespace helicoseir::report {
@@ -134,6 +136,55 @@ TEST(PaperCases, OnlyThoseInsideTheSweep) {
   EXPECT_EQ(cases_of({0, 3}, 50.0), std::vector<int>{3});
   EXPECT_EQ(cases_of({0, 1, 2, 3}, 40.0), std::vector<int>{2});
   EXPECT_EQ(cases_of({0, 1, 2, 3}, 50.0), (std::vector<int>{2, 3}));
+}
+
+// stability --eigenvectors in the plane: every written shape is an eigenvector. The CSV's dx, dy are read
+// back and compared with the node displacements of eigenvectors v whose residual |K v - lambda M v| is at
+// most 1e-7 (|lambda| + alpha + 1) |M v| and v^T M v = 1 (K, M rebuilt here); dx_unit, dy_unit are the same shape with largest
+// nodal displacement 1; as many listed eigenvalues are negative as the point has unstable directions (1
+// for form 2 at alpha = 14.6789).
+TEST(PlanarEigenvectors, WrittenShapesSatisfyTheEigenproblem) {
+  ancf::AnalysisOptions analysis;
+  analysis.elements = 16;
+  analysis.stability.eigenvalues = 4;
+  const double alpha = chain::kPaperCases[0].alpha();
+  const ancf::EquilibriumStability r = ancf::analyze_mode(alpha, 2, analysis);
+  const auto model = ancf::make_model(alpha, analysis);
+  const Eigen::SparseMatrix<double> k_matrix = model.tangent_stiffness(r.q);
+  const auto rows = lines_of(planar_eigenvector_csv(r, analysis));
+  EXPECT_EQ(rows[0], "k,lambda,s,x,y,dx,dy,dx_unit,dy_unit");
+  const std::size_t nodes = static_cast<std::size_t>(analysis.elements) + 1;
+  ASSERT_EQ(rows.size(), 1 + nodes * static_cast<std::size_t>(r.modal.eigenvectors.cols()));
+  int negative = 0;
+  for (Eigen::Index k = 0; k < r.modal.eigenvectors.cols(); ++k) {
+    const Eigen::VectorXd v = r.modal.eigenvectors.col(k);
+    const double lambda = r.modal.eigenvalues[k];
+    const Eigen::VectorXd kv = k_matrix * v;
+    const Eigen::VectorXd mv = model.mass() * v;
+    // Shift-invert converges relative to the distance from its shift, -(alpha + 1) g/l (K's axial part, of
+    // order EA, does not set the scale): the residual within 1e-7 of it.
+    EXPECT_LT((kv - lambda * mv).norm(), 1e-7 * (std::abs(lambda) + alpha + 1.0) * mv.norm()) << k << ' ' << lambda;
+    EXPECT_NEAR(v.dot(model.mass() * v), 1.0, 1e-10) << k;
+    const auto shape = model.node_positions(v);
+    double largest = 0.0, largest_unit = 0.0;
+    for (std::size_t i = 0; i < nodes; ++i) {
+      const auto f = fields_of(rows[1 + static_cast<std::size_t>(k) * nodes + i]);
+      ASSERT_EQ(f.size(), 9u);
+      EXPECT_EQ(std::stoi(f[0]), k + 1);
+      EXPECT_NEAR(std::stod(f[1]), lambda, 1e-14 * std::abs(lambda));
+      EXPECT_NEAR(std::stod(f[2]), static_cast<double>(i) / analysis.elements, 1e-15);
+      // The sign is the CSV's own (largest component positive): compare up to it.
+      const double sign = std::stod(f[5]) * shape[i][0] + std::stod(f[6]) * shape[i][1] < 0.0 ? -1.0 : 1.0;
+      EXPECT_NEAR(sign * std::stod(f[5]), shape[i][0], 1e-13) << k << ' ' << i;
+      EXPECT_NEAR(sign * std::stod(f[6]), shape[i][1], 1e-13) << k << ' ' << i;
+      largest = std::max(largest, shape[i].norm());
+      largest_unit = std::max(largest_unit, std::hypot(std::stod(f[7]), std::stod(f[8])));
+    }
+    EXPECT_NEAR(largest_unit, 1.0, 1e-14);
+    negative += lambda < 0.0 ? 1 : 0;
+  }
+  EXPECT_EQ(negative, r.modal.unstable_count);
+  EXPECT_EQ(negative, 1);
 }
 
 TEST(PointJson, SiValuesOnlyWithSiInput) {

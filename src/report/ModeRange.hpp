@@ -1,10 +1,10 @@
 #pragma once
 // One rule for a requested mode that does not exist at the largest alpha of a diagram or sweep: modes
 // born above alpha-max are skipped with a note; only when none of the requested modes exists is it bad
-// input (exit 2).
+// input (exit 2). The command line and the Python module share it.
 #include <string>
 
-namespace helicoseir::cli {
+namespace helicoseir::report {
 
 struct ExistingModes {
   int first = 1;
@@ -15,8 +15,8 @@ struct ExistingModes {
   std::string skipped_note(double alpha_max) const;
 };
 
-// The modes of `range` ("N" or "N-M") that exist at alpha_max; InputError naming alpha-max, its value and
+// The modes first..last (a valid range) that exist at alpha_max; InputError naming alpha-max, its value and
 // the range in which the first requested mode exists when none does.
-ExistingModes existing_modes(const std::string& range, double alpha_max);
+ExistingModes existing_modes(int first, int last, double alpha_max);
 
-}  // namespace helicoseir::cli
+}  // namespace helicoseir::report

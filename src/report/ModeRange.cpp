@@ -1,14 +1,13 @@
-#include "cli/ModeRange.hpp"
+#include "report/ModeRange.hpp"
 
 #include <algorithm>
 
-#include "cli/Validators.hpp"
 #include "common/Errors.hpp"
 #include "common/Format.hpp"
 #include "common/Limits.hpp"
 #include "shooting/ContinuumReference.hpp"
 
-namespace helicoseir::cli {
+namespace helicoseir::report {
 
 std::string ExistingModes::skipped_note(double alpha_max) const {
   if (last >= requested_last) return "";
@@ -21,9 +20,10 @@ std::string ExistingModes::skipped_note(double alpha_max) const {
          format_number(continuum.critical_alpha(last + 1), 6) + "): skipped";
 }
 
-ExistingModes existing_modes(const std::string& range, double alpha_max) {
-  const auto [first, last] = parse_mode_range(range);
+ExistingModes existing_modes(int first, int last, double alpha_max) {
   const shooting::ContinuumReference continuum;
+  std::string range = std::to_string(first);
+  if (last > first) range.append("-").append(std::to_string(last));
   if (!continuum.mode_exists(first, alpha_max)) {
     throw InputError("alpha-max = " + format_number(alpha_max) + " is out of range: mode " + std::to_string(first) +
                      " needs alpha-max in (alpha_" + std::to_string(first) + " = " +
@@ -33,4 +33,4 @@ ExistingModes existing_modes(const std::string& range, double alpha_max) {
   return {first, std::min(last, continuum.modes_at(alpha_max)), last};
 }
 
-}  // namespace helicoseir::cli
+}  // namespace helicoseir::report
