@@ -106,7 +106,8 @@ output::Figure animation_figure(const std::string& data, std::size_t frames, dou
     << "set xlabel 'y (m)'\nset ylabel 'x (m)'\n"
     << "set xrange [" << -reach << ":" << reach << "]\nset yrange [" << reach << ":-0.05]\n"
     << "do for [k=0:" << frames - 1 << "] {\n"
-    << "  set title sprintf('" << caption << "\\nt = %.2f s', k * " << frame_interval << ") noenhanced\n"
+    // Double quotes: gnuplot turns \n into a line break only there (in single quotes it is printed as is).
+    << "  set title sprintf(\"" << caption << "\\nt = %.2f s\", k * " << frame_interval << ") noenhanced\n"
     << "  plot 'animation.csv' index k using 4:3 with linespoints lw 2 pt 7 ps 0.4 lc rgb '#1f3a93'\n}\n";
   output::Figure f{"animation", s.str(), {{"animation.csv", data}}};
   f.width = 600;

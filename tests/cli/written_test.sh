@@ -44,6 +44,11 @@ for flag in "" --no-figures; do
 done
 expect "figures drawn" test -s "$work/diagram/diagram.png" -a -s "$work/compare/comparison.svg" \
   -a -s "$work/simulate/animation.gif" -a -s "$work/stability/eigenvalues.pdf"
+# The animation's title breaks its line before the time: gnuplot reads \n only in double quotes (in single
+# quotes the title showed a literal "\nt = 0.00 s"), in the plane and in space.
+for d in simulate simulate-3d; do
+  expect "$d: animation title in double quotes" grep -q '^  set title sprintf("[^"]*\\nt = %.2f s", k' "$work/$d/animation.gp"
+done
 expect "simulate: its stdout is still the summary's JSON" \
   test "$("$bin" simulate --alpha 14.6789 --mode 2 --time 0.05 --elements 8 --no-gif --quiet --out "$work/json" 2>/dev/null | head -c 1)" = "{"
 
