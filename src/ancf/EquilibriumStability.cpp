@@ -48,6 +48,24 @@ int nodal_sign_changes(const Model& model, const Eigen::VectorXd& q) {
   return changes;
 }
 
+// e with samples close enough for the mesh: the plain start interpolates between them, and so does the
+// continuum tension the discrete one is checked against. Where the shape turns by more than
+// kMaxTurnPerElement between two samples (the corners of high modes at high alpha, across which the tension
+// drops up to a hundredfold within 2 / kappa) they are too far apart for a mesh that follows the shape, and e
+// is described again with four samples per element (when that is more than it has).
+shooting::Equilibrium resolved_for_mesh(const shooting::Equilibrium& e, int elements,
+                                        const shooting::ShootingOptions& shooting) {
+  const auto sharp = [](const shooting::ShapeSample& a, const shooting::ShapeSample& b) {
+    return std::abs(b.phi - a.phi) > kMaxTurnPerElement;
+  };
+  const int samples = 4 * elements + 1;
+  if (samples <= static_cast<int>(e.shape.size()) ||
+      std::adjacent_find(e.shape.begin(), e.shape.end(), sharp) == e.shape.end()) {
+    return e;
+  }
+  return shooting::ShootingSolver(shooting).describe(e.tau_free, e.alpha, samples);
+}
+
 template <DiscreteChainModel Model>
 void check_tensions(const Model& model, const Eigen::VectorXd& q,
                     const std::vector<shooting::ShapeSample>& shape, const AnalysisOptions& options,
@@ -249,24 +267,40 @@ AmplitudeSolution continue_in_amplitude(const Model& model, const Eigen::VectorX
   return last;
 }
 
-// The largest turn of the continuum tangent within one element, in radians.
-double turn_per_element(const shooting::Equilibrium& e, int elements) {
+// The largest curvature of e's tangent (per l), from the shape described finely (see elements_to_follow).
+double max_curvature(const shooting::Equilibrium& e, const shooting::ShootingOptions& shooting) {
+  constexpr int kSamples = 100001;
+  const shooting::Equilibrium fine = shooting::ShootingSolver(shooting).describe(e.tau_free, e.alpha, kSamples);
   double rate = 0.0;
-  for (std::size_t i = 1; i < e.shape.size(); ++i) {
-    rate = std::max(rate, std::abs(e.shape[i].phi - e.shape[i - 1].phi) / (e.shape[i].s - e.shape[i - 1].s));
+  for (std::size_t i = 1; i < fine.shape.size(); ++i) {
+    rate = std::max(rate, std::abs(fine.shape[i].phi - fine.shape[i - 1].phi) / (fine.shape[i].s - fine.shape[i - 1].s));
   }
-  return rate / elements;
+  return rate;
 }
 
-// What the user can change: only a mesh that cannot follow the shape is worth naming.
-std::string statics_advice(const shooting::Equilibrium& e, int elements) {
-  const double turn = turn_per_element(e, elements);
-  if (turn > 0.25) {
-    return " The shape turns by up to " + format_number(turn, 2) + " rad within one of the " +
-           std::to_string(elements) + " elements: more elements (--elements) let the mesh follow it.";
+int elements_for(double curvature) {
+  return static_cast<int>(std::ceil(std::min(curvature / kMaxTurnPerElement, 1e9)));
+}
+
+// The statics of e failed on `elements`: the advice is the one the user can follow. A mesh too coarse for
+// the shape is a MeshTooCoarse naming the mesh that follows it; on a mesh that follows it no option helps.
+[[noreturn]] void throw_statics_failure(const std::string& what, const shooting::Equilibrium& e, int elements,
+                                        const shooting::ShootingOptions& shooting) {
+  const double curvature = max_curvature(e, shooting);
+  const int needed = elements_for(curvature);
+  const std::string turn = format_number(curvature / elements, 2);
+  if (needed <= elements) {
+    throw ConvergenceError(what + " The mesh follows the shape (at most " + turn +
+                           " rad per element); this point is beyond what the statics solver reaches.");
   }
-  return " The mesh follows the shape (at most " + format_number(turn, 2) +
-         " rad per element); this point is beyond what the statics solver reaches.";
+  const std::string advice = " The shape's tangent turns at up to " + format_number(curvature, 4) +
+                             " rad per unit length, " + turn + " rad per element length on " +
+                             std::to_string(elements) + " elements; at most " + format_number(kMaxTurnPerElement, 2) +
+                             " rad per element the statics converged at every point measured (to alpha = 1e4): " +
+                             (needed <= kMaxElements ? "use --elements " + std::to_string(needed) + " or more."
+                                                     : "that takes " + std::to_string(needed) + " elements, more than the " +
+                                                           std::to_string(kMaxElements) + " allowed.");
+  throw MeshTooCoarse(what + advice, needed);
 }
 
 // Near alpha_n^h, Newton at fixed alpha falls onto the vertical state from any start off the discrete
@@ -300,10 +334,14 @@ Eigen::VectorXd onset_start(const Model& model, const shooting::Equilibrium& e,
   msg.precision(6);
   msg << "the statics of the " << Model::kName << " found no point of the discrete mode-" << e.mode << " branch at alpha = " << alpha
       << " (its branch point alpha^h = " << discrete << "): the amplitude-constrained Newton did not converge.";
-  throw ConvergenceError(msg.str() + statics_advice(e, model.elements()));
+  throw_statics_failure(msg.str(), e, model.elements(), options.shooting);
 }
 
 }  // namespace
+
+int elements_to_follow(const shooting::Equilibrium& e, const shooting::ShootingOptions& shooting) {
+  return std::max(1, elements_for(max_curvature(e, shooting)));
+}
 
 template <DiscreteChainModel Model>
 double discrete_branch_point(const Model& model, int mode, const AnalysisOptions& options) {
@@ -389,28 +427,30 @@ EquilibriumStability analyze_equilibrium(const Model& model, const shooting::Equ
                                          const AnalysisOptions& options) {
   const DiscreteOnset onset = discrete_onset(model, e, options);
   const double expected = onset.amplitude_ratio * e.y_free;
+  const shooting::Equilibrium resolved = resolved_for_mesh(e, model.elements(), options.shooting);
+  const std::vector<shooting::ShapeSample>& reference = resolved.shape;
   if (onset.near) {
-    EquilibriumStability out = analyze(model, onset_start(model, e, options, onset.branch_point, expected), e.shape,
+    EquilibriumStability out = analyze(model, onset_start(model, e, options, onset.branch_point, expected), reference,
                                        e.mode, e.y_free, options, expected);
     warn_if_onset_shifted(out, onset.branch_point, Model::kName);
     return out;
   }
   try {
-    return analyze(model, model.from_equilibrium(e), e.shape, e.mode, e.y_free, options, expected);
+    return analyze(model, model.from_equilibrium(resolved), reference, e.mode, e.y_free, options, expected);
   } catch (const ConvergenceError& plain) {
     // The arc start: eight samples per element put one on every node, so the nodal data are the
     // continuum's own, and the slopes are kept on each element's arc (see CableModel::from_equilibrium).
     const shooting::Equilibrium fine =
         shooting::ShootingSolver(options.shooting).describe(e.tau_free, e.alpha, 8 * model.elements() + 1);
     try {
-      return analyze(model, model.from_equilibrium(fine, true, Model::Slopes::Arc), e.shape, e.mode,
+      return analyze(model, model.from_equilibrium(fine, true, Model::Slopes::Arc), reference, e.mode,
                      e.y_free, options, expected);
     } catch (const ConvergenceError& arc) {
       if (options.bending_stiffness > 0.0) {
-        return analyze(model, continue_in_bending(model, e, options), e.shape, e.mode, e.y_free, options, 0.0);
+        return analyze(model, continue_in_bending(model, e, options), reference, e.mode, e.y_free, options, 0.0);
       }
-      throw ConvergenceError(std::string(plain.what()) + " From the arc start (slopes kept on each element's arc): " +
-                             arc.what() + statics_advice(e, model.elements()));
+      throw_statics_failure(std::string(plain.what()) + " From the arc start (slopes kept on each element's arc): " +
+                                arc.what(), e, model.elements(), options.shooting);
     }
   }
 }
@@ -419,7 +459,8 @@ template <DiscreteChainModel Model>
 EquilibriumStability analyze_equilibrium(const Model& model, const shooting::Equilibrium& e,
                                          const AnalysisOptions& options, const Eigen::VectorXd& start) {
   const double expected = discrete_onset(model, e, options).amplitude_ratio * e.y_free;
-  return analyze(model, start, e.shape, e.mode, e.y_free, options, expected);
+  return analyze(model, start, resolved_for_mesh(e, model.elements(), options.shooting).shape, e.mode, e.y_free,
+                 options, expected);
 }
 
 template <int Dim>

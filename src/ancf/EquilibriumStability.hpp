@@ -25,6 +25,25 @@ class DiscreteModeAbsent : public ConvergenceError {
   using ConvergenceError::ConvergenceError;
 };
 
+// The statics failed on a mesh too coarse for the shape: the continuum's tangent turns by more than
+// kMaxTurnPerElement within one element. elements_needed() is the mesh that follows it (elements_to_follow).
+class MeshTooCoarse : public ConvergenceError {
+ public:
+  MeshTooCoarse(const std::string& what, int elements_needed)
+      : ConvergenceError(what), elements_needed_(elements_needed) {}
+  int elements_needed() const { return elements_needed_; }
+
+ private:
+  int elements_needed_;
+};
+
+// Newton from the continuum's start reaches the discrete equilibrium once its tangent turns by at most this
+// within one element (rad). Measured from the arc start at alpha 1e3 to 1e4 (modes 5, 8, 10, 15, whose
+// corners turn by nearly pi within 2 / kappa, kappa up to alpha / 2): converged at 0.076 to 0.18, failed at
+// 0.15 (mode 8 at 1e4) and at every turn of 0.23 or more; a 100-point sweep on 256 elements fails for
+// mode 10 beyond alpha 430 (0.85 rad), so no continuation in alpha replaces the mesh.
+inline constexpr double kMaxTurnPerElement = 0.1;
+
 inline shooting::ShootingOptions seed_shooting_options() {
   shooting::ShootingOptions o;
   o.accuracy = 1e-8;
@@ -92,6 +111,10 @@ EquilibriumStability analyze_equilibrium(const Model& model, const shooting::Equ
 template <DiscreteChainModel Model>
 EquilibriumStability analyze_equilibrium(const Model& model, const shooting::Equilibrium& e,
                                          const AnalysisOptions& options, const Eigen::VectorXd& start);
+// The fewest elements on which the tangent of e turns by at most kMaxTurnPerElement within one element: the
+// largest curvature of the shape described finely (1e-5 of the length apart, some 40 samples across the
+// sharpest corner at alpha = 1e4) times the length, over kMaxTurnPerElement.
+int elements_to_follow(const shooting::Equilibrium& e, const shooting::ShootingOptions& shooting);
 // The discrete branch point alpha_n^h of `model`'s mesh and stiffness, where its mode-n branch leaves the
 // vertical state (above the continuum alpha_n: consistent-mass Ritz values converge from above). Near it
 // the statics start from the shooting shape scaled to the discrete amplitude, and a point at or below it

@@ -212,9 +212,12 @@ EquilibriumStability analyze_mode(const Model& reference, double alpha, int mode
     if (!branch.points.empty() && std::abs(branch.points.back().alpha - alpha) <= 1e-14 * alpha) {
       return branch.points.back();
     }
-    throw ConvergenceError(std::string(direct.what()) + " Continued along the branch from alpha_" +
-                           std::to_string(mode) + " in " + std::to_string(kContinuationPoints) + " steps, " +
-                           continuation_failure(branch, alpha));
+    const std::string what = std::string(direct.what()) + " Continued along the branch from alpha_" +
+                             std::to_string(mode) + " in " + std::to_string(kContinuationPoints) + " steps, " +
+                             continuation_failure(branch, alpha);
+    // A mesh too coarse for the shape stays one: the caller may refine it.
+    if (const auto* coarse = dynamic_cast<const MeshTooCoarse*>(&direct)) throw MeshTooCoarse(what, coarse->elements_needed());
+    throw ConvergenceError(what);
   }
 }
 

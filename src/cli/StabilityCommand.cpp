@@ -117,11 +117,27 @@ int run_point_in_space(const StabilityOptions& o) {
   return 0;
 }
 
+// One equilibrium on `analysis`'s mesh. Where the default mesh is too coarse for the shape (high modes at
+// high alpha, whose corners turn by nearly pi within 2 / kappa), the point is solved again on the mesh that
+// follows it; a mesh the user gave is kept (the message names the one to give).
+ancf::EquilibriumStability analyze_point(const StabilityOptions& o, ancf::AnalysisOptions& analysis) {
+  const double alpha = o.input.resolved_alpha();
+  try {
+    return ancf::analyze_mode(alpha, *o.mode, analysis);
+  } catch (const ancf::MeshTooCoarse& coarse) {
+    if (o.elements || coarse.elements_needed() > kMaxElements) throw;
+    std::cerr << "helicoseir: warning: the statics did not converge on the default " << analysis.elements
+              << " elements, too few for the shape: solved on " << coarse.elements_needed()
+              << " (at most " << format_number(ancf::kMaxTurnPerElement, 2) << " rad per element)\n";
+    analysis.elements = coarse.elements_needed();
+    return ancf::analyze_mode(alpha, *o.mode, analysis);
+  }
+}
+
 int run_point(const StabilityOptions& o) {
   if (o.three_d) return run_point_in_space(o);
-  const report::StabilityReportSettings settings{.scales = o.input.scales, .analysis = analysis_options(o),
-                                                 .si = si_input(o)};
-  const ancf::EquilibriumStability r = ancf::analyze_mode(o.input.resolved_alpha(), *o.mode, settings.analysis);
+  report::StabilityReportSettings settings{.scales = o.input.scales, .analysis = analysis_options(o), .si = si_input(o)};
+  const ancf::EquilibriumStability r = analyze_point(o, settings.analysis);
   refuse_locking(o, r);
   print_warnings(r.warnings);
   const nlohmann::ordered_json j = report::point_json(r, settings);
@@ -219,7 +235,9 @@ void register_stability(CLI::App& app, Action& action) {
   auto* points = cmd->add_option("--points", o->points, "sweep: points per branch, 1 to 10000 (default 50)")
                      ->transform(integer_in(1, 10000));
   cmd->add_option("--elements", o->elements, "ANCF elements, 1 to " + std::to_string(kMaxElements) +
-                                                  " (default 64; 256 above alpha = 100, where high modes turn sharply); "
+                                                  " (default 64; 256 above alpha = 100, where high modes turn sharply; one point that does not converge on the "
+                                                  "default is solved again on a mesh with at most " + format_number(ancf::kMaxTurnPerElement, 2) +
+                                                  " rad of turn per element); "
                                                   "with --model lumped the beads (default " +
                                                   std::to_string(report::kDefaultBeads) + ")")
       ->transform(integer_in(1, kMaxElements));

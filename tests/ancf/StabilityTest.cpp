@@ -10,6 +10,7 @@
 #include "ancf/StabilitySweep.hpp"
 #include "ancf/StaticSolver.hpp"
 #include "common/Errors.hpp"
+#include "common/Limits.hpp"
 #include "linear/BesselLinearization.hpp"
 #include "shooting/ContinuumReference.hpp"
 #include "shooting/ShootingSolver.hpp"
@@ -330,6 +331,63 @@ TEST(Stability, BendingStiffnessIsReachedByContinuationOrTheModeIsAbsent) {
   const BranchStability branch = sweep_stability(sweep).front();
   ASSERT_EQ(branch.failures.size(), 1u);
   EXPECT_EQ(branch.failures.front().kind, SweepFailure::Kind::ModeAbsent);
+}
+
+// Issue 15, item 14: high modes at high alpha zig-zag, and each corner turns by nearly pi within about
+// 2 / kappa, kappa up to alpha / 2 at the last one. On the default 256 elements Newton stalled for each of
+// these points (exit 3), also when continued along the branch; on the mesh elements_to_follow gives (at
+// most kMaxTurnPerElement per element, within kMaxElements) it reaches the equilibrium. Each is checked
+// against the continuum, independently of the mesh: mode n has n - 1 unstable directions (Spectra and the
+// LDL^T inertia), n - 1 sign changes, no locking, and the shooting free-end radius to 1e-4 (measured 1e-6
+// to 4.1e-5, mode 5 at 1e4; the stretch of EA = 1e6 under tensions up to 28 mu g l is of that order).
+struct SharpPoint {
+  double alpha;
+  int mode;
+};
+void PrintTo(const SharpPoint& p, std::ostream* os) { *os << "mode " << p.mode << " at alpha " << p.alpha; }
+class SharpCorners : public testing::TestWithParam<SharpPoint> {};
+
+TEST_P(SharpCorners, TheMeshThatFollowsTheShapeReachesTheContinuumEquilibrium) {
+  const auto [alpha, mode] = GetParam();
+  AnalysisOptions options = options_with(256);
+  const shooting::Equilibrium e = shooting::ShootingSolver(options.shooting).solve(alpha, mode);
+  options.elements = elements_to_follow(e, options.shooting);
+  ASSERT_GT(options.elements, 256);
+  ASSERT_LE(options.elements, kMaxElements);
+  const EquilibriumStability r = analyze_mode(alpha, mode, options);
+  EXPECT_EQ(r.modal.unstable_count, mode - 1);
+  EXPECT_EQ(r.modal.inertia_unstable, mode - 1);
+  EXPECT_EQ(r.interior_sign_changes, mode - 1);
+  EXPECT_FALSE(r.locking_suspected) << r.max_tension_error;
+  EXPECT_NEAR(r.y_free, e.y_free, 1e-4 * e.y_free);
+}
+
+INSTANTIATE_TEST_SUITE_P(HighAlpha, SharpCorners,
+                         testing::Values(SharpPoint{1e4, 10}, SharpPoint{1e4, 5}, SharpPoint{1e4, 8},
+                                         SharpPoint{1e4, 15}, SharpPoint{1e3, 10}, SharpPoint{3e3, 10}),
+                         [](const testing::TestParamInfo<SharpPoint>& info) {
+                           return "mode" + std::to_string(info.param.mode) + "_alpha" +
+                                  std::to_string(static_cast<int>(info.param.alpha));
+                         });
+
+// On a mesh too coarse for the shape the failure says so by its type and names the mesh to use (the one
+// that converges above).
+TEST(SharpCorners, ACoarseMeshIsRefusedNamingTheMeshThatFollowsTheShape) {
+  const AnalysisOptions options = options_with(256);
+  const shooting::Equilibrium e = shooting::ShootingSolver(options.shooting).solve(1e4, 10);
+  try {
+    analyze_equilibrium(e, options);
+    ADD_FAILURE() << "converged on 256 elements";
+  } catch (const MeshTooCoarse& coarse) {
+    EXPECT_EQ(coarse.elements_needed(), elements_to_follow(e, options.shooting));
+    EXPECT_NE(std::string(coarse.what()).find("use --elements " + std::to_string(coarse.elements_needed()) + " or more"),
+              std::string::npos)
+        << coarse.what();
+  }
+  // The curvature behind the count, by the force balance normal to the chain at its last corner,
+  // kappa = (alpha |y| cos(phi) - sin(phi)) / T with |y| = 0.052, phi near 0, T near 0.1: about 5000 per l,
+  // so some 50000 elements at 0.1 rad each.
+  EXPECT_NEAR(elements_to_follow(e, options.shooting), 50000, 2500);
 }
 
 }  // namespace

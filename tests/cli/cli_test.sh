@@ -119,7 +119,22 @@ check "stability alpha-max 0" 2 "--alpha-max: 0 is out of range; valid: 0 < alph
 check "stability omega-max large" 2 "--omega-max 1000 rad/s is out of range" -- stability --modes 1 --omega-max 1000
 # A point the statics cannot reach: exit 3 with advice the user can follow (here: the mesh is fine, so none
 # to more elements), and the internal continuation's failure at the same alpha not repeated.
-check "stability near alpha_10 unreachable" 3 "did not converge. The mesh follows the shape \\(at most 0.08 rad per element\\); this point is beyond what the statics solver reaches. Continued along the branch from alpha_10 in 25 steps, it failed at alpha itself as well, the same way.$" -- stability --alpha 234.854398147292 --mode 10 --elements 256
+check "stability near alpha_10 unreachable" 3 "did not converge. The mesh follows the shape \\(at most 0.094 rad per element\\); this point is beyond what the statics solver reaches. Continued along the branch from alpha_10 in 25 steps, it failed at alpha itself as well, the same way.$" -- stability --alpha 234.854398147292 --mode 10 --elements 256
+# Issue 15, item 14: mode 10 at alpha 1e4 exited 3 on the default 256 elements, whose corners it turns at
+# up to 19 rad per element length. It is solved again on the mesh that follows the shape (a warning says so)
+# and must agree with the continuum as traced by `diagram` (pseudo-arclength continuation, another solver):
+# y_free to 1e-4 (measured 9.3e-6) and 9 unstable directions in the plane, by Spectra and by the LDL^T inertia.
+"$bin" stability --alpha 1e4 --mode 10 --json >"$work/mode10.json" 2>"$work/mode10.err"
+expect "stability mode 10 at 1e4 converges" test $? -eq 0
+expect "stability mode 10 at 1e4 says it refined the mesh" grep -qE "warning: the statics did not converge on the default 256 elements, too few for the shape: solved on [0-9]{5} " "$work/mode10.err"
+if command -v python3 >/dev/null; then
+  "$bin" diagram --modes 10 --alpha-max 1e4 --out "$work/diagram10" >/dev/null 2>&1
+  expect "stability mode 10 at 1e4 is the diagram's" python3 -c "
+import csv, json, sys
+row = [r for r in csv.DictReader(open('$work/diagram10/branches.csv')) if r['mode'] == '10' and float(r['alpha']) == 1e4][0]
+p = json.load(open('$work/mode10.json'))
+sys.exit(not (abs(p['y_free'] / float(row['y_free']) - 1) <= 1e-4 and p['unstable_count'] == 9 and p['inertia_unstable_count'] == 9))"
+fi
 check "stability point and sweep" 2 "--mode excludes --modes" -- stability --mode 1 --modes 1-2
 check "stability sweep ignores alpha" 2 "--alpha excludes --modes" -- stability --modes 1 --alpha 5
 check "stability point ignores out" 2 "excludes --out" -- stability --mode 1 --alpha 5 --out "$work/x"
@@ -346,7 +361,9 @@ expect "diagram label = solve" test "$(grep '^UZ' "$work/dl/special_points.csv" 
 check "stability mode 4 at alpha 130" 0 '"unstable_count": 3' -- stability --alpha 130 --mode 4 --elements 64 --json
 check "stability mode 5 at alpha 200" 0 '"unstable_count": 4' -- stability --alpha 200 --mode 5 --elements 256 --json
 check "stability stiff mode absent" 3 "may not exist at this alpha" -- stability --alpha 14.7 --mode 2 --ei 16 --json
-check "stability not converged" 3 "did not converge.*residual.*more elements \(--elements\)" -- stability --mode 5 --alpha 200 --elements 8
+# The advice names the mesh that follows the shape, and that mesh converges.
+check "stability not converged" 3 "did not converge.*residual.*11 rad per element length on 8 elements.*use --elements 908 or more" -- stability --mode 5 --alpha 200 --elements 8
+check "stability advised mesh converges" 0 '"unstable_count": 4' -- stability --mode 5 --alpha 200 --elements 908 --json
 
 # SI and dimensionless input give the same results (l = g = 1 makes alpha = omega^2 exact).
 "$bin" diagram --modes 1-2 --alpha-max 16 --at 9 --out "$work/da" --quiet >/dev/null 2>&1
