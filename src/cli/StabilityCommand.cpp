@@ -22,6 +22,7 @@
 #include "report/GyroscopicReport.hpp"
 #include "report/GyroscopicSweepReport.hpp"
 #include "report/Json.hpp"
+#include "report/ModeRange.hpp"
 #include "report/StabilityReport.hpp"
 
 namespace helicoseir::cli {
@@ -41,7 +42,7 @@ struct StabilityOptions {
   bool three_d = false;              // the chain in space: the gyroscopic spectrum of the planar equilibrium
   std::string model = "ancf";        // --3d: the discretization, ancf or lumped (--elements: its beads)
   double damping = 0.0;              // --3d: gamma of D = gamma M, in sqrt(g/l), or 1/s with --omega
-  std::string eigenvectors;          // --3d: the listed eigenvectors' shapes as CSV into this file
+  std::string eigenvectors;          // one point: the listed eigenvectors' shapes as CSV into this file
   int threads = 0;                   // --3d sweep: branches computed at once (0: every core)
   double accuracy = ancf::seed_shooting_options().accuracy;  // of the shooting seed's y_free
   bool pointwise_strain = false;     // the locking-prone plain Green strain, for comparison
@@ -137,24 +138,32 @@ ancf::EquilibriumStability analyze_point(const StabilityOptions& o, ancf::Analys
 int run_point(const StabilityOptions& o) {
   if (o.three_d) return run_point_in_space(o);
   report::StabilityReportSettings settings{.scales = o.input.scales, .analysis = analysis_options(o), .si = si_input(o)};
+  if (!o.eigenvectors.empty()) ensure_writable_file(o.eigenvectors);
   const ancf::EquilibriumStability r = analyze_point(o, settings.analysis);
   refuse_locking(o, r);
   print_warnings(r.warnings);
+  if (!o.eigenvectors.empty()) {
+    write_file_atomically(o.eigenvectors, report::planar_eigenvector_csv(r, settings.analysis));
+  }
   const nlohmann::ordered_json j = report::point_json(r, settings);
   std::cout << (o.json ? report::dump(j) : report::text_table(j));
   return 0;
 }
 
-// The vertical state and the modes of --modes.
-std::vector<int> sweep_modes(const StabilityOptions& o) {
-  const auto [first, last] = parse_mode_range(o.modes);
-  std::vector<int> modes{0};
-  for (int m = first; m <= last; ++m) modes.push_back(m);
-  return modes;
-}
-
 double sweep_alpha_max(const StabilityOptions& o) {
   return o.omega_max ? o.input.alpha_from_si("--omega-max", *o.omega_max) : o.alpha_max;
+}
+
+// The vertical state and the modes of --modes; a mode born above alpha-max stays in (report.md says so)
+// and is noted on stderr; exit 2 when none of them exists.
+std::vector<int> sweep_modes(const StabilityOptions& o) {
+  const auto [first, last] = parse_mode_range(o.modes);
+  const report::ExistingModes existing = report::existing_modes(first, last, sweep_alpha_max(o));
+  const std::string skipped = existing.skipped_note(sweep_alpha_max(o));
+  if (!skipped.empty()) std::cerr << "helicoseir: note: " << skipped << '\n';
+  std::vector<int> modes{0};
+  for (int m = existing.first; m <= existing.requested_last; ++m) modes.push_back(m);
+  return modes;
 }
 
 int run_sweep_in_space(const StabilityOptions& o) {
@@ -225,8 +234,9 @@ void register_stability(CLI::App& app, Action& action) {
                    ->transform(integer_in(0, kMaxMode));
   auto* modes =
       cmd->add_option("--modes", o->modes,
-                      "sweep: modes 'N' or 'N-M' (the vertical state is always included); the paper's cases "
-                      "(mode 2 at alpha = 14.6789, mode 3 at 40.7747) are analysed when inside --modes and --alpha-max")
+                      "sweep: modes 'N' or 'N-M' (the vertical state is always included); a mode born above "
+                      "--alpha-max is skipped with a note (exit 2 when every one is); the paper's cases (mode 2 at "
+                      "alpha = 14.6789, mode 3 at 40.7747) are analysed when inside --modes and --alpha-max")
           ->check(mode_range(1, kMaxMode));
   auto* alpha_max =
       cmd->add_option("--alpha-max", o->alpha_max, "sweep: largest alpha, 0 < alpha-max <= 1e4 (default 50)")
@@ -284,9 +294,10 @@ void register_stability(CLI::App& app, Action& action) {
                       ->transform(integer_in(1, 256))
                       ->needs(three_d);
   auto* eigenvectors = cmd->add_option("--eigenvectors", o->eigenvectors,
-                  "--3d: write the listed eigenvectors as CSV: k,re_lambda,im_lambda,s,x,y,z,dx_re,dy_re,dz_re,dx_im,"
-                  "dy_im,dz_im per node (mass-normalized, see README)")
-      ->needs(three_d);
+                  "one point: write the listed eigenvectors as CSV, one row per node: in the plane "
+                  "k,lambda,s,x,y,dx,dy,dx_unit,dy_unit (mass-normalized, and scaled to a largest nodal displacement "
+                  "of 1); with --3d k,re_lambda,im_lambda,s,x,y,z,dx_re,dy_re,dz_re,dx_im,dy_im,dz_im (mass-normalized); "
+                  "see docs/formats.md");
   cmd->add_flag("--pointwise-strain", o->pointwise_strain,
                 "use the plain Green strain with exact integration (locks at high EA; for comparison)");
   auto* json =
