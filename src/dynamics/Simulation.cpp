@@ -243,8 +243,9 @@ ChainSimulation simulate_chain(const ChainSimulationOptions& o, const ProgressCa
     t.push_back(s.t);
     amplitude.push_back(s.unstable_amplitude);
   }
-  const double lower = std::max(kGrowthFitLower, 5.0 * std::abs(amplitude.front()));
-  result.growth_rate_measured = fit_growth_rate(t, amplitude, lower, kGrowthFitUpper);
+  result.fit_lower = std::max(kGrowthFitLower, 5.0 * std::abs(amplitude.front()));
+  result.fit_upper = kGrowthFitUpper;
+  result.growth_rate_measured = fit_growth_rate(t, amplitude, result.fit_lower, result.fit_upper);
   return result;
 }
 

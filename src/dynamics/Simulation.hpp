@@ -105,6 +105,7 @@ struct ChainSimulation : SimulationRecord<SimulatedModel, ChainSample> {
   int unstable_directions = 0;
   double growth_rate_predicted = 0.0;  // NaN when the start form is stable
   double growth_rate_measured = 0.0;   // NaN when the amplitude never traverses the fit window
+  double fit_lower = 0.0, fit_upper = 0.0;  // the fit window of abs(unstable_amplitude), / l
   Vector unstable_mode;             // max |y| = 1, free end y >= 0
 };
 

@@ -58,43 +58,109 @@ std::string title(const dynamics::ChainSimulationOptions& run) {
   return t.str();
 }
 
-// Paper Figs. 4 and 5: positions overlaid, x down, y across, coloured by time.
-output::Figure frames_figure(const std::string& data, const std::string& caption) {
+// A gnuplot double-quoted title of two lines (single quotes would print the \n); the captions built here
+// hold no double quote or backslash.
+std::string two_line_title(const std::string& first, const std::string& second) {
+  return "\"" + first + "\\n" + second + "\"";
+}
+
+// The stretch of a run its frames colour: from the first sample at which the chain has left its start form
+// (`distance` at the start of the growth fit) to the first after which its free-end radius stays within 1%
+// of the first form's; the whole run when it never leaves or never settles.
+struct Transient {
+  double begin = 0.0, end = 0.0;
+};
+
+template <class Samples, class Distance, class Radius>
+Transient transient_of(const Samples& samples, double fit_lower, double y_free_mode1, Distance distance,
+                       Radius radius) {
+  Transient w{samples.front().t, samples.back().t};
+  std::size_t k = 0;
+  while (k < samples.size() && distance(samples[k]) < fit_lower) ++k;
+  if (k == samples.size()) return w;
+  w.begin = samples[k].t;
+  for (std::size_t j = samples.size(); j-- > k;) {
+    if (std::abs(radius(samples[j]) - y_free_mode1) > 0.01 * y_free_mode1) {
+      w.end = j + 1 < samples.size() ? samples[j + 1].t : samples[j].t;
+      break;
+    }
+  }
+  if (w.end <= w.begin) w.end = samples.back().t;
+  return w;
+}
+
+Transient transient_of(const dynamics::ChainSimulation& r) {
+  return transient_of(
+      r.samples, r.fit_lower, r.y_free_mode1, [](const auto& p) { return std::abs(p.unstable_amplitude); },
+      [](const auto& p) { return std::abs(p.y_free); });
+}
+
+Transient transient_of(const dynamics::SpatialSimulation& r) {
+  return transient_of(
+      r.samples, r.fit_lower, r.y_free_mode1, [](const auto& p) { return p.distance; },
+      [](const auto& p) { return std::hypot(p.y_free, p.z_free); });
+}
+
+std::string time_colours(const Transient& w) {
+  return std::string("set cblabel 't (s)'\n") + kTimePalette + "set cbrange [" + format_number(w.begin) + ":" +
+         format_number(std::max(w.end, w.begin + 1e-9)) + "]\n";
+}
+
+// Paper Figs. 4 and 5: positions overlaid, x down, y across, coloured by time over the transient.
+output::Figure frames_figure(const std::string& data, const std::string& caption, const Transient& w) {
   output::Figure f;
   f.name = "frames";
   f.data = {{"frames.csv", data}};
   f.width = 1000;
   f.height = 750;
-  f.script = "set title '" + caption + "' noenhanced\n"
+  f.script = "set title " +
+             two_line_title(caption, "frames from t = " + format_number(w.begin, 3) + " to " +
+                                         format_number(w.end, 3) + " s, coloured by time") +
+             " noenhanced\n"
              "set xlabel 'y, distance from the rotation axis (m)'\n"
              "set ylabel 'x, depth below the fixed top (m)'\n"
              "set yrange [*:*] reverse\n"
              "set size ratio -1\n"
-             "set offsets graph 0.03, graph 0.03, graph 0.03, graph 0.03\n"
-             "set cblabel 't (s)'\n"
-             "set palette defined (0 '#1f3a93', 0.5 '#2ca25f', 1 '#e6550d')\n"
+             "set offsets graph 0.03, graph 0.03, graph 0.03, graph 0.03\n" +
+             time_colours(w) +
              "set key off\n"
              "plot 'frames.csv' using 4:3:1 with lines lw 1.5 lc palette\n";
   return f;
 }
 
-output::Figure history_figure(const std::string& data, const std::string& caption, double y_mode1) {
-  output::Figure f;
-  f.name = "history";
-  f.data = {{"history.csv", data}};
-  f.height = 800;
+// The free end's signed coordinate; the amplitude along the unstable eigenvector on a log scale, where the
+// growth is exponential, with the fit window and the predicted rate; the energy.
+output::Figure history_figure(const std::string& data, const std::string& caption,
+                              const dynamics::ChainSimulation& r) {
+  const std::string y1 = format_number(r.y_free_mode1);
+  const double a0 = std::abs(r.samples.front().unstable_amplitude);
+  double a_max = r.fit_upper;
+  for (const auto& p : r.samples) a_max = std::max(a_max, std::abs(p.unstable_amplitude));
   std::ostringstream s;
-  s << "set multiplot layout 2,1 title '" << caption << "' noenhanced\n"
-    << "set xlabel 't (s)'\nset ylabel 'free-end radius y (m)'\n"
-    << "set key right center noenhanced\nset yrange [-1.15 * " << format_number(y_mode1) << ":1.15 * "
-    << format_number(y_mode1) << "]\n"
-    << "plot 'history.csv' using 1:3 with lines lw 2 title 'free end', " << format_number(y_mode1)
-    << " with lines dt 2 lc rgb '#888888' title 'first-form statics +-y_free', " << format_number(-y_mode1)
+  s << "set multiplot layout 3,1 title '" << caption << "' noenhanced\n"
+    << "set lmargin 12\nset rmargin 36\nset xlabel 't (s)'\nset key outside right top noenhanced\n"
+    << "set ylabel 'free end y (m), signed'\nset yrange [-1.15 * " << y1 << ":1.15 * " << y1 << "]\n"
+    << "plot 'history.csv' using 1:3 with lines lw 2 title 'free end', " << y1
+    << " with lines dt 2 lc rgb '#888888' title 'first form, +-y_free', -" << y1
     << " with lines dt 2 lc rgb '#888888' notitle\n"
-    << "set ylabel 'rotating-frame energy (J)'\nset key top right\nset yrange [*:*]\n"
-    << "plot 'history.csv' using 1:4 with lines lw 2 lc rgb '#e6550d' title 'kinetic + potential'\n"
+    << "set logscale y\nset format y '10^{%L}'\nset ylabel 'unstable amplitude / l'\n"
+    << "set yrange [" << format_number(0.5 * std::min(a0 > 0.0 ? a0 : r.fit_lower, r.fit_lower)) << ":"
+    << format_number(2.0 * a_max) << "]\n"
+    << "plot 'history.csv' using 1:($5 == 0 ? NaN : abs($5)) with lines lw 2 lc rgb '#1f77b4' "
+    << "title 'along the unstable eigenvector', " << format_number(r.fit_lower)
+    << " with lines dt 3 lc rgb '#888888' title 'fit window', " << format_number(r.fit_upper)
+    << " with lines dt 3 lc rgb '#888888' notitle";
+  if (std::isfinite(r.growth_rate_predicted) && a0 > 0.0) {
+    s << ", " << format_number(a0) << "*exp(" << format_number(r.growth_rate_predicted)
+      << "*x) with lines dt 2 lw 1.5 lc rgb '#d62728' title 'linear prediction, rate "
+      << format_number(r.growth_rate_predicted, 4) << " 1/s'";
+  }
+  s << "\nunset logscale y\nset format y '%g'\nset yrange [*:*]\nset ylabel 'energy (J)'\n"
+    << "plot 'history.csv' using 1:4 with lines lw 2 lc rgb '#e6550d' title 'rotating frame, kinetic + potential'\n"
     << "unset multiplot\n";
-  f.script = s.str();
+  output::Figure f{"history", s.str(), {{"history.csv", data}}};
+  f.width = 1100;
+  f.height = 1100;
   return f;
 }
 
@@ -115,11 +181,6 @@ output::Figure animation_figure(const std::string& data, std::size_t frames, dou
   return f;
 }
 
-// A gnuplot double-quoted title of two lines (single quotes would print the \n); the captions built here
-// hold no double quote or backslash.
-std::string two_line_title(const std::string& first, const std::string& second) {
-  return "\"" + first + "\\n" + second + "\"";
-}
 
 std::string space_title(const dynamics::SpatialSimulationOptions& o) {
   std::ostringstream t;
@@ -143,30 +204,6 @@ std::string start_name(const dynamics::SpatialSimulationOptions& o) {
   return "";
 }
 
-// The stretch of the run the side views colour: from the first sample at which the chain has left its
-// start form (distance at the start of the growth fit) to the first after which its free-end radius stays
-// within 1% of the first form's; the whole run when it never leaves or never settles.
-struct Transient {
-  double begin = 0.0, end = 0.0;
-};
-
-Transient transient_of(const dynamics::SpatialSimulation& r) {
-  Transient w{r.samples.front().t, r.samples.back().t};
-  std::size_t k = 0;
-  while (k < r.samples.size() && r.samples[k].distance < r.fit_lower) ++k;
-  if (k == r.samples.size()) return w;
-  w.begin = r.samples[k].t;
-  for (std::size_t j = r.samples.size(); j-- > k;) {
-    const auto& s = r.samples[j];
-    if (std::abs(std::hypot(s.y_free, s.z_free) - r.y_free_mode1) > 0.01 * r.y_free_mode1) {
-      w.end = j + 1 < r.samples.size() ? r.samples[j + 1].t : s.t;
-      break;
-    }
-  }
-  if (w.end <= w.begin) w.end = r.samples.back().t;
-  return w;
-}
-
 // The free end seen from above, in the plane normal to the axis (the rotating frame's y-z plane), coloured
 // by time, with the start form's free end and the first form's circle.
 output::Figure top_view_figure(const std::string& history, const std::string& caption,
@@ -175,8 +212,7 @@ output::Figure top_view_figure(const std::string& history, const std::string& ca
   s << "set title " << two_line_title(caption, "free end seen from above (rotating frame)") << " noenhanced\n"
     << "set xlabel 'y, in the plane of the start form (m)'\nset ylabel 'z, out of that plane (m)'\n"
     << "set size ratio -1\nset key outside bottom center horizontal noenhanced\nset bmargin 7\n"
-    << "set cblabel 't (s)'\n" << kTimePalette << "set cbrange [" << format_number(w.begin) << ":"
-    << format_number(std::max(w.end, w.begin + 1e-9)) << "]\n"
+    << time_colours(w)
     << "set offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05\n"
     << "set parametric\nset trange [0:2*pi]\n"
     << "plot 'history.csv' using 3:4:1 with lines lw 1.5 lc palette title 'free end', "
@@ -206,9 +242,7 @@ output::Figure side_views_figure(const std::string& frames, const std::string& c
     << " noenhanced\n"
     << "set yrange [" << format_number(1.05 * length) << ":-0.05] \nset ylabel 'x, depth below the top (m)'\n"
     << "set xrange [" << format_number(-1.05 * length) << ":" << format_number(1.05 * length) << "]\n"
-    << "set size ratio -1\nset key off\n" << kTimePalette
-    << "set cbrange [" << format_number(w.begin) << ":" << format_number(std::max(w.end, w.begin + 1e-9)) << "]\n"
-    << "set cblabel 't (s)'\n"
+    << "set size ratio -1\nset key off\n" << time_colours(w)
     << "set xlabel 'y, in the plane of the start form (m)'\n"
     << "plot 'frames.csv' using 4:3:1 with lines lw 1.2 lc palette\n"
     << "set xlabel 'z, out of that plane (m)'\n"
@@ -380,8 +414,9 @@ SimulationFiles write_simulation_outputs(const std::filesystem::path& dir, const
   write_file_atomically(dir / "trajectory.csv", centerline_csv(r, trajectory.every));
   const std::string caption = title(run);
   const Thinned frames = thinned("frames.png", settings.frame_interval, kMaxOverlaid);
-  files.add_figures(dir, {frames_figure(centerline_csv(r, frames.every), caption),
-                          history_figure(history_csv(r), caption, r.y_free_mode1)});
+  const Transient window = transient_of(r);
+  files.add_figures(dir, {frames_figure(centerline_csv(r, frames.every, window.begin, window.end), caption, window),
+                          history_figure(history_csv(r), caption, r)});
   if (settings.gif) {
     const Thinned gif = thinned("animation.gif", kGifInterval, kMaxGifFrames);
     files.add_animation(
