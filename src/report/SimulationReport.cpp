@@ -164,13 +164,14 @@ output::Figure history_figure(const std::string& data, const std::string& captio
   return f;
 }
 
-// animation.gif: one frame per data block of animation.csv.
+// animation.gif: one frame per data block of animation.csv, in the square the chain can reach from its top
+// (it whips above the top in a runaway), so that no frame is clipped.
 output::Figure animation_figure(const std::string& data, std::size_t frames, double frame_interval,
                                 const std::string& caption, double reach) {
   std::ostringstream s;
   s << "set key off\nset size ratio -1\n"
-    << "set xlabel 'y (m)'\nset ylabel 'x (m)'\n"
-    << "set xrange [" << -reach << ":" << reach << "]\nset yrange [" << reach << ":-0.05]\n"
+    << "set xlabel 'y, distance from the axis (m)'\nset ylabel 'x, depth below the top (m)'\n"
+    << "set xrange [" << -reach << ":" << reach << "]\nset yrange [" << reach << ":" << -reach << "]\n"
     << "do for [k=0:" << frames - 1 << "] {\n"
     // Double quotes: gnuplot turns \n into a line break only there (in single quotes it is printed as is).
     << "  set title sprintf(\"" << caption << "\\nt = %.2f s\", k * " << frame_interval << ") noenhanced\n"
