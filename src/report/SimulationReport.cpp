@@ -134,8 +134,14 @@ output::Figure history_figure(const std::string& data, const std::string& captio
                               const dynamics::ChainSimulation& r) {
   const std::string y1 = format_number(r.y_free_mode1);
   const double a0 = std::abs(r.samples.front().unstable_amplitude);
-  double a_max = r.fit_upper;
-  for (const auto& p : r.samples) a_max = std::max(a_max, std::abs(p.unstable_amplitude));
+  // The range spans every nonzero amplitude and the fit window: a start at the equilibrium itself (--perturb 0)
+  // stays at round-off, far below the window, and must still be drawn.
+  double a_min = r.fit_lower, a_max = r.fit_upper;
+  for (const auto& p : r.samples) {
+    const double a = std::abs(p.unstable_amplitude);
+    if (a > 0.0) a_min = std::min(a_min, a);
+    a_max = std::max(a_max, a);
+  }
   std::ostringstream s;
   s << "set multiplot layout 3,1 title '" << caption << "' noenhanced\n"
     << "set lmargin 12\nset rmargin 36\nset xlabel 't (s)'\nset key outside right top noenhanced\n"
@@ -144,7 +150,7 @@ output::Figure history_figure(const std::string& data, const std::string& captio
     << " with lines dt 2 lc rgb '#888888' title 'first form, +-y_free', -" << y1
     << " with lines dt 2 lc rgb '#888888' notitle\n"
     << "set logscale y\nset format y '10^{%L}'\nset ylabel 'unstable amplitude / l'\n"
-    << "set yrange [" << format_number(0.5 * std::min(a0 > 0.0 ? a0 : r.fit_lower, r.fit_lower)) << ":"
+    << "set yrange [" << format_number(0.5 * a_min) << ":"
     << format_number(2.0 * a_max) << "]\n"
     << "plot 'history.csv' using 1:($5 == 0 ? NaN : abs($5)) with lines lw 2 lc rgb '#1f77b4' "
     << "title 'along the unstable eigenvector', " << format_number(r.fit_lower)
