@@ -193,9 +193,29 @@ class BranchSweep {
 
   const GyroscopicSpectrum& at(double alpha) const { return entries_.at(alpha).sample.spectrum; }
 
+  // The slope of edge_function on the interval beyond `alpha`, on the side away from `other` (0 at the
+  // branch's ends).
+  double outer_slope(double alpha, double other) const {
+    const auto it = entries_.find(alpha);
+    const auto beyond = alpha < other ? (it == entries_.begin() ? entries_.end() : std::prev(it)) : std::next(it);
+    if (beyond == entries_.end()) return 0.0;
+    return (edge_function(at(alpha)) - edge_function(beyond->second.sample.spectrum)) / (alpha - beyond->first);
+  }
+
+  // Whether the verdict may change (twice) between neighbours a < b of the same verdict: an opposite-Krein
+  // pair crossed (may_hide_window), or edge_function, continued linearly from either end with the slope of
+  // the interval beyond that end, changes sign before the other end. The second catches what returns to
+  // the ends' order: a pair that closes in, collides and separates again (a window between stable
+  // samples), a growth that falls to zero and rises (a stable island between unstable ones).
+  bool may_change_between(double a, double b) const {
+    if (at(a).verdict != at(b).verdict) return false;
+    if (!unstable(at(a)) && may_hide_window(at(a), at(b))) return true;
+    const double fa = edge_function(at(a)), fb = edge_function(at(b)), width = b - a;
+    return (fa + outer_slope(a, b) * width) * fa <= 0.0 || (fb - outer_slope(b, a) * width) * fb <= 0.0;
+  }
+
   void refine(double a, double b) {
-    if (b - a <= 0.5 * options_.narrowest_window) return;
-    if (unstable(at(a)) || unstable(at(b)) || !may_hide_window(at(a), at(b))) return;
+    if (b - a <= 0.5 * options_.narrowest_window || !may_change_between(a, b)) return;
     ++branch_.refined_states;
     const std::optional<double> middle = add_state(0.5 * (a + b));
     if (!middle) return;

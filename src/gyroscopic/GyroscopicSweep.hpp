@@ -4,15 +4,19 @@
 //
 // How. Each branch is sampled uniformly (the planar statics of ancf::sweep_stability<2>, each point
 // continued from its neighbours). Uniform sampling misses windows narrower than its step, and a flutter
-// window opens only where two imaginary eigenvalues of opposite Krein signature meet: between two stable
-// samples the interval is halved, down to half the narrowest window sought, wherever such a pair has
-// crossed (their difference changed sign: a collision returns them to the axis crossed). Every
-// change of verdict between neighbouring samples is then an edge, located by a safeguarded secant on the
-// test function f = (half the gap of the nearest opposite-signature pair, or the lowest frequency)^2 on a
-// stable state and -(largest real part)^2 on an unstable one: near a generic collision both are linear in
-// alpha with the same slope, so the secant converges in a few steps; the bracket is kept throughout and
-// closed to edge_tolerance. The growth inside a window is maximized by a parabola through its largest
-// samples. The extra states start their statics from the nearest sampled one.
+// window opens only where two imaginary eigenvalues of opposite Krein signature meet. The test function
+// f = (half the gap of the nearest opposite-signature pair, or the lowest frequency)^2 on a stable state
+// and -(largest real part)^2 on an unstable one changes sign at every change of verdict, and near a generic
+// collision both parts are linear in alpha with the same slope. Between two samples of the same verdict
+// the interval is halved, down to half the narrowest window sought, wherever a verdict change may hide:
+// between stable samples such a pair has crossed (their difference changed sign: a collision returns
+// them to the axis crossed), or, whatever the verdict, f continued linearly from either end with the
+// slope of the interval beyond it changes sign before the other end (a pair closing in, which may
+// collide and separate in its order; a growth falling toward zero, a stable island). Every change of
+// verdict between neighbouring samples is then an edge, located by a safeguarded secant on f: the
+// secant converges in a few steps; the bracket is kept throughout and closed to edge_tolerance. The
+// growth inside a window is maximized by a parabola through its largest samples. The extra states start
+// their statics from the nearest sampled one.
 //
 // Branches run in parallel (one thread per branch at a time, `threads` of them); a branch is computed the
 // same way whatever thread runs it, so the results are identical for any thread count.
