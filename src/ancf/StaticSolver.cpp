@@ -43,7 +43,11 @@ NewtonOutcome newton(const Model& model, Eigen::VectorXd& q, const StaticOptions
 // 5e-3 (the bead loads move by mu h y per unit of alpha) and would be returned unchanged. The Newton step dq
 // from such a start removes that error (mode 4 at alpha 48.72 from 48.725's: 3.7e-5 to 1.1e-8), but the
 // stiff springs' second-order stretch raises the residual (to 3.6e-3), which a line search refuses: the
-// full step is taken and Newton goes on from it; when that fails, the start stands.
+// full step is taken and Newton goes on from it. When that fails, the start stands only if it met the
+// tolerance itself (an exact start: the vertical state, whose tangent is singular at a branch point). One
+// that merely passed the floor may be a neighbour's equilibrium: next to a branch point the amplitude grows
+// as sqrt(alpha - alpha_n^h), so mode 5's from 55.7381 is a quarter of the one at 55.7454, and its
+// spectrum there showed false flutter windows; it is a failure, which the callers meet with a better start.
 template <DiscreteChainModel Model>
 NewtonOutcome forced_step(const Model& model, Eigen::VectorXd& q, const Eigen::VectorXd& dq,
                           const StaticOptions& options, NewtonOutcome start) {
@@ -52,7 +56,7 @@ NewtonOutcome forced_step(const Model& model, Eigen::VectorXd& q, const Eigen::V
   rest.min_iterations = 0;
   rest.max_iterations = options.max_iterations - start.iterations;
   NewtonOutcome after = newton(model, stepped, rest);
-  start.failure = NewtonFailure::None;
+  start.failure = start.residual <= options.tolerance ? NewtonFailure::None : after.failure;
   if (!after.converged()) return start;
   q = std::move(stepped);
   after.iterations += start.iterations;

@@ -163,20 +163,28 @@ class BranchSweep {
     return p.alpha;
   }
 
-  // A state between the samples, its statics started from the nearest one's (the full analyze_mode when
-  // Newton does not converge from there).
+  // The start of a state's statics between the samples: the shape interpolated linearly in alpha between
+  // its neighbours (next to a branch point the amplitude grows as sqrt(alpha - alpha_n^h), and the nearest
+  // neighbour's shape alone is too far for Newton: mode 5 on 16 elements at 55.7659), or the nearest one's
+  // beyond the last sample.
+  Eigen::VectorXd interpolated_start(double alpha) const {
+    const auto after = entries_.lower_bound(alpha);
+    if (after == entries_.end()) return std::prev(after)->second.planar_q;
+    if (after == entries_.begin() || after->first == alpha) return after->second.planar_q;
+    const auto before = std::prev(after);
+    const double t = (alpha - before->first) / (after->first - before->first);
+    return (1.0 - t) * before->second.planar_q + t * after->second.planar_q;
+  }
+
+  // A state between the samples (the full analyze_mode when Newton does not converge from
+  // interpolated_start).
   std::optional<double> add_state(double alpha) {
-    auto after = entries_.lower_bound(alpha);
-    auto nearest = after;
-    if (after == entries_.end() || (after != entries_.begin() && alpha - std::prev(after)->first < after->first - alpha)) {
-      nearest = std::prev(after);
-    }
     try {
       const Planar model = planar_at(alpha);
       if (mode_ == 0) return add_planar(ancf::analyze_vertical(model, options_.analysis));
       const shooting::Equilibrium e = solver_.solve(alpha, mode_);
       try {
-        return add_planar(ancf::analyze_equilibrium(model, e, options_.analysis, nearest->second.planar_q));
+        return add_planar(ancf::analyze_equilibrium(model, e, options_.analysis, interpolated_start(alpha)));
       } catch (const ancf::DiscreteModeAbsent&) {
         throw;
       } catch (const ConvergenceError&) {

@@ -16,7 +16,8 @@
 // verdict between neighbouring samples is then an edge, located by a safeguarded secant on f: the
 // secant converges in a few steps; the bracket is kept throughout and closed to edge_tolerance. The
 // growth inside a window is maximized by a parabola through its largest samples. The extra states start
-// their statics from the nearest sampled one.
+// their statics from the shape interpolated between their neighbours. Completeness is tested against a
+// uniform sweep whose step is below the narrowest window (tests/gyroscopic/WindowCompletenessTest.cpp).
 //
 // Branches run in parallel (one thread per branch at a time, `threads` of them); a branch is computed the
 // same way whatever thread runs it, so the results are identical for any thread count.

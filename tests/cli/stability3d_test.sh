@@ -169,8 +169,9 @@ expect "lumped sweep report names the beads" grep -qF "400 beads (lumped chain)"
 # to the branch point lies above the mesh's own alpha_5^h = 55.7391 and converges; the first two uniform
 # samples, at 55.97 and 56.21, fail: the amplitude-constrained Newton from the onset start is sensitive
 # there to the last bits of the start's scaling (the continuum radius or the start's own, equal to 1e-12,
-# reach 55.97 or not).
-limit=120 check "16-element sweep of modes 1-5 ends" 3 "did not converge \(mode 5 at alpha 55\.9701 56\.2072\)" -- \
+# reach 55.97 or not), and so does a refinement state between them and the branch point (55.7659), for which
+# the statics no longer return a neighbour's shape unchanged (StaticSolver.cpp, forced_step).
+limit=120 check "16-element sweep of modes 1-5 ends" 3 "did not converge \(mode 5 at alpha 55\.7659 55\.9701 56\.2072\)" -- \
   stability --3d --modes 1-5 --alpha-max 60 --elements 16 --quiet --no-figures --out "$work/coarse"
 
 # Near the branch points (1e-9 to 1e-3 relative above alpha_n, modes 1-3, both models): a verdict with the

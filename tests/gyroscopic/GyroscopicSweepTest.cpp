@@ -1,7 +1,6 @@
 // The sweep along the branches and its flutter windows, each edge and maximum checked by direct states.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -167,50 +166,6 @@ TEST(GyroscopicSweep, TheLumpedChainFindsTheAncfWindowsOfModesFourAndFive) {
     EXPECT_EQ(lumped[k].mode, ancf[k].mode);
     EXPECT_NEAR(lumped[k].alpha_start, ancf[k].alpha_start, 1e-2) << k;
     EXPECT_NEAR(lumped[k].alpha_end, ancf[k].alpha_end, 1e-2) << k;
-  }
-}
-
-// Half the smallest gap between imaginary eigenvalues of opposite Krein signature (or the lowest
-// frequency) of a stable state: how close it is to a collision.
-double krein_gap(const GyroscopicSpectrum& s) {
-  double gap = std::abs(s.eigenvalues.front());
-  for (std::size_t k = 0; k < s.eigenvalues.size(); ++k) {
-    for (std::size_t j = k + 1; j < s.eigenvalues.size(); ++j) {
-      if (s.krein[k] * s.krein[j] < 0) gap = std::min(gap, 0.5 * std::abs(s.eigenvalues[k].imag() - s.eigenvalues[j].imag()));
-    }
-  }
-  return gap;
-}
-
-// Where a window is likeliest to be missed: the stable sample of the default sweep (off its windows) whose
-// Krein gap is smallest. A reference of direct states every 0.004 (below half the narrowest window) on the
-// unit interval around it must find no flutter outside the default sweep's windows and no stable state
-// inside them (2e-4 from the edges excepted: they are located to 1e-4), for modes 2-5.
-TEST(GyroscopicSweep, AFineReferenceFindsNoWindowTheSweepMisses) {
-  const GyroscopicSweep sweep = run(sweep_of({2, 3, 4, 5}, 60.0));
-  const ancf::AnalysisOptions analysis;
-  for (const GyroscopicBranch& b : sweep.branches) {
-    const auto in_window = [&](double alpha, double margin) {
-      for (const FlutterWindow& w : b.windows) {
-        if (alpha > w.alpha_start - margin && alpha < w.alpha_end + margin) return true;
-      }
-      return false;
-    };
-    double closest = 0.0, smallest = INFINITY;
-    for (const GyroscopicSample& x : b.samples) {
-      if (x.spectrum.verdict != Verdict::Stable || in_window(x.alpha, 0.01) || krein_gap(x.spectrum) >= smallest) continue;
-      smallest = krein_gap(x.spectrum);
-      closest = x.alpha;
-    }
-    ASSERT_TRUE(std::isfinite(smallest)) << b.mode;
-    std::printf("mode %d: smallest Krein gap %.3e at alpha %.4f; reference on [%.4f, %.4f]\n", b.mode, smallest, closest,
-                closest - 0.5, closest + 0.5);
-    for (double alpha = std::max(closest - 0.5, b.alpha_start + 0.002); alpha <= std::min(closest + 0.5, 60.0); alpha += 0.004) {
-      if (in_window(alpha, 2e-4) != in_window(alpha, -2e-4)) continue;
-      const GyroscopicState s = analyze_state(analysis, alpha, b.mode, {});
-      ASSERT_TRUE(s.converged()) << s.detail;
-      EXPECT_EQ(s.spectrum.verdict == Verdict::Flutter, in_window(alpha, 0.0)) << "mode " << b.mode << " alpha " << alpha;
-    }
   }
 }
 
