@@ -58,6 +58,11 @@ struct AnalysisOptions {
   StaticOptions statics;
   StabilityOptions stability;
   double tension_tolerance = 0.05;  // flag |T_h - T| > this * max T (locking or a wrong state)
+  // Whether analyze_mode may solve a point again on the mesh that follows its shape (elements_to_follow, at
+  // most kMaxElements) where the statics fail on `elements` as too coarse for it (MeshTooCoarse). Off: a
+  // count the user chose is kept and the failure names the one to give; the command line and the Python
+  // module turn it on for a single point when no element count was given.
+  bool refine_mesh_for_shape = false;
   // The continuum seed. Its amplitude is needed to far less than the mesh's own error (1e-4 on 64 elements),
   // so it may come closer to alpha_n than a `solve` (1e-10) before the rounding of alpha limits it.
   shooting::ShootingOptions shooting = seed_shooting_options();
@@ -69,6 +74,7 @@ struct EquilibriumStability {
   double alpha = 0.0;
   int mode = 0;                      // 0: the vertical state
   int elements = 0;
+  int refined_from = 0;              // the mesh too coarse for the shape that `elements` replaced (0: none)
   Eigen::VectorXd q;                 // discrete equilibrium
   double y_free = 0.0;               // ANCF free-end radius / l
   double x_free = 0.0;               // ANCF free-end depth / l

@@ -194,10 +194,24 @@ std::string continuation_failure(const BranchStability& branch, double alpha) {
   return "it failed at alpha = " + format_number(last.alpha, 6) + ": " + last.reason;
 }
 
-}  // namespace
+// Whether analyze_mode solves a point that failed as `coarse` again on the mesh that follows its shape.
+bool refinable(const MeshTooCoarse* coarse, const AnalysisOptions& options) {
+  return coarse != nullptr && options.refine_mesh_for_shape && coarse->elements_needed() <= kMaxElements;
+}
 
+// The same discretization and chain on another number of elements (beads for the lumped chain).
+template <int Dim>
+CableModel<Dim> with_elements(const CableModel<Dim>& model, int elements) {
+  return CableModel<Dim>(model.chain(), elements, model.discretization());
+}
+template <int Dim>
+lumped::LumpedChainModel<Dim> with_elements(const lumped::LumpedChainModel<Dim>& model, int beads) {
+  return lumped::LumpedChainModel<Dim>(model.chain(), beads);
+}
+
+// analyze_mode on reference's own mesh; a MeshTooCoarse that may be refined is thrown at once.
 template <DiscreteChainModel Model>
-EquilibriumStability analyze_mode(const Model& reference, double alpha, int mode, const AnalysisOptions& options) {
+EquilibriumStability analyze_on_mesh(const Model& reference, double alpha, int mode, const AnalysisOptions& options) {
   const Model model = model_at(reference, alpha);
   if (mode == 0) return analyze_vertical(model, options);
   const shooting::Equilibrium e = shooting::ShootingSolver(options.shooting).solve(alpha, mode);
@@ -206,6 +220,8 @@ EquilibriumStability analyze_mode(const Model& reference, double alpha, int mode
   } catch (const DiscreteModeAbsent&) {
     throw;
   } catch (const ConvergenceError& direct) {
+    const auto* coarse = dynamic_cast<const MeshTooCoarse*>(&direct);
+    if (refinable(coarse, options)) throw;
     SweepOptions along;
     along.modes = {mode};
     along.alpha_max = alpha;
@@ -219,8 +235,27 @@ EquilibriumStability analyze_mode(const Model& reference, double alpha, int mode
                              std::to_string(mode) + " in " + std::to_string(kContinuationPoints) + " steps, " +
                              continuation_failure(branch, alpha);
     // A mesh too coarse for the shape stays one: the caller may refine it.
-    if (const auto* coarse = dynamic_cast<const MeshTooCoarse*>(&direct)) throw MeshTooCoarse(what, coarse->elements_needed());
+    if (coarse != nullptr) throw MeshTooCoarse(what, coarse->elements_needed());
     throw ConvergenceError(what);
+  }
+}
+
+}  // namespace
+
+template <DiscreteChainModel Model>
+EquilibriumStability analyze_mode(const Model& reference, double alpha, int mode, const AnalysisOptions& options) {
+  try {
+    return analyze_on_mesh(reference, alpha, mode, options);
+  } catch (const MeshTooCoarse& coarse) {
+    if (!refinable(&coarse, options)) throw;
+    AnalysisOptions refined = options;
+    refined.elements = coarse.elements_needed();
+    EquilibriumStability r = analyze_on_mesh(with_elements(reference, refined.elements), alpha, mode, refined);
+    r.refined_from = reference.elements();
+    r.warnings.push_back("the statics did not converge on " + std::to_string(r.refined_from) + " elements of the " +
+                         Model::kName + ", too few for the shape: solved on " + std::to_string(r.elements) +
+                         " (at most " + format_number(kMaxTurnPerElement, 2) + " rad per element)");
+    return r;
   }
 }
 

@@ -53,7 +53,10 @@ std::vector<BranchStability> sweep_stability(const Model& model, const SweepOpti
 // One point of a branch (mode 0: the vertical state). Where the statics do not converge from the point's
 // own start (high modes at high alpha turn sharply within an element), the point is reached by a sweep
 // along its branch from alpha_n, each point starting from its neighbours, as the sweeps do. Throws
-// ConvergenceError with both diagnoses when that fails too.
+// ConvergenceError with both diagnoses when that fails too. With options.refine_mesh_for_shape a point
+// whose mesh is too coarse for its shape (MeshTooCoarse) is instead solved on the mesh that follows it,
+// which the result's refined_from records: no continuation on the coarse mesh reaches those points (see
+// kMaxTurnPerElement), so it is not tried first.
 template <int Dim = 2>
 EquilibriumStability analyze_mode(double alpha, int mode, const AnalysisOptions& options);
 // The same on model_at(model, alpha) (`model` at any alpha).

@@ -71,6 +71,9 @@ ancf::AnalysisOptions analysis_options(const StabilityOptions& o) {
                                : o.omega_max ? o.input.alpha_from_si("--omega-max", *o.omega_max)
                                              : o.alpha_max;
   a.elements = o.elements ? *o.elements : default_mesh(o, largest_alpha);
+  // A single point on the default mesh may be solved again on the mesh that follows its shape; a mesh the
+  // user gave is kept (the failure names the one to give), and a sweep's points share one mesh.
+  a.refine_mesh_for_shape = o.mode.has_value() && !o.elements;
   a.axial_stiffness = o.stiffness.axial_ratio(o.input.scales, a.axial_stiffness);  // default: the analysis's 1e6
   a.bending_stiffness = o.stiffness.bending_ratio(o.input.scales);
   a.stability.eigenvalues = o.eigenvalues.value_or(6);
@@ -118,28 +121,11 @@ int run_point_in_space(const StabilityOptions& o) {
   return 0;
 }
 
-// One equilibrium on `analysis`'s mesh. Where the default mesh is too coarse for the shape (high modes at
-// high alpha, whose corners turn by nearly pi within 2 / kappa), the point is solved again on the mesh that
-// follows it; a mesh the user gave is kept (the message names the one to give).
-ancf::EquilibriumStability analyze_point(const StabilityOptions& o, ancf::AnalysisOptions& analysis) {
-  const double alpha = o.input.resolved_alpha();
-  try {
-    return ancf::analyze_mode(alpha, *o.mode, analysis);
-  } catch (const ancf::MeshTooCoarse& coarse) {
-    if (o.elements || coarse.elements_needed() > kMaxElements) throw;
-    std::cerr << "helicoseir: warning: the statics did not converge on the default " << analysis.elements
-              << " elements, too few for the shape: solved on " << coarse.elements_needed()
-              << " (at most " << format_number(ancf::kMaxTurnPerElement, 2) << " rad per element)\n";
-    analysis.elements = coarse.elements_needed();
-    return ancf::analyze_mode(alpha, *o.mode, analysis);
-  }
-}
-
 int run_point(const StabilityOptions& o) {
   if (o.three_d) return run_point_in_space(o);
   report::StabilityReportSettings settings{.scales = o.input.scales, .analysis = analysis_options(o), .si = si_input(o)};
   if (!o.eigenvectors.empty()) ensure_writable_file(o.eigenvectors);
-  const ancf::EquilibriumStability r = analyze_point(o, settings.analysis);
+  const ancf::EquilibriumStability r = ancf::analyze_mode(o.input.resolved_alpha(), *o.mode, settings.analysis);
   refuse_locking(o, r);
   print_warnings(r.warnings);
   if (!o.eigenvectors.empty()) {

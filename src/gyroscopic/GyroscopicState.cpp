@@ -30,7 +30,10 @@ GyroscopicState& analyze_on(GyroscopicState& state, const ancf::AnalysisOptions&
     return failed(state, StateFailure::Statics, e.what());
   }
   state.q = embedded_in_space(state.planar.q);
-  const auto model = make_family_model<typename Family::Spatial>(alpha, analysis);
+  // On the mesh the statics ended on: analysis.refine_mesh_for_shape may have refined it.
+  ancf::AnalysisOptions in_space = analysis;
+  in_space.elements = state.elements = state.planar.elements;
+  const auto model = make_family_model<typename Family::Spatial>(alpha, in_space);
   state.spectrum = gyroscopic_spectrum(model, state.q, options);
   if (!state.spectrum.converged()) return failed(state, StateFailure::Spectrum, state.spectrum.detail);
   state.status = Status::Converged;

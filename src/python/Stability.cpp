@@ -36,6 +36,7 @@ ancf::AnalysisOptions analysis_options(const ChainKeywords& k, double alpha, con
   ancf::AnalysisOptions a;
   const int default_mesh = k.model == lumped::ModelKind::Lumped ? report::kDefaultBeads : report::default_elements(alpha);
   a.elements = k.elements ? integer_in("--elements", *k.elements, 1, kMaxElements) : default_mesh;
+  a.refine_mesh_for_shape = !k.elements;  // as the command line's single point
   check_stiffness_keywords(k.stiffness);
   a.axial_stiffness = k.stiffness.axial_ratio(s, a.axial_stiffness);  // default: the analysis's 1e6
   a.bending_stiffness = k.stiffness.bending_ratio(s);
@@ -58,10 +59,10 @@ void refuse_locking(const ancf::EquilibriumStability& r, bool pointwise_strain,
 
 // What both spaces report of the planar statics.
 py::dict statics_fields(const ancf::EquilibriumStability& r) {
-  return py::dict("alpha"_a = r.alpha, "mode"_a = r.mode, "elements"_a = r.elements, "y_free"_a = r.y_free,
-                  "y_free_shooting"_a = r.y_free_shooting, "x_free"_a = r.x_free, "min_tension"_a = r.min_tension,
-                  "max_tension_error"_a = r.max_tension_error, "newton_iterations"_a = r.newton_iterations,
-                  "warnings"_a = r.warnings);
+  return py::dict("alpha"_a = r.alpha, "mode"_a = r.mode, "elements"_a = r.elements, "refined_from"_a = r.refined_from,
+                  "y_free"_a = r.y_free, "y_free_shooting"_a = r.y_free_shooting, "x_free"_a = r.x_free,
+                  "min_tension"_a = r.min_tension, "max_tension_error"_a = r.max_tension_error,
+                  "newton_iterations"_a = r.newton_iterations, "warnings"_a = r.warnings);
 }
 
 py::object planar_record(const ancf::EquilibriumStability& r, const report::StabilityReportSettings& settings) {
@@ -185,13 +186,14 @@ the rotation symmetry removed.
 alpha (0 < alpha <= 1e4) or omega (rad/s) with length (m) and gravity (m/s^2); mode: n >= 1, or 0 for the
 vertical state, at most 63. damping: gamma of D = gamma M relative to the rotating frame, space=3 only,
 0 to 1000, in sqrt(g/l), or in 1/s with omega. elements: 1 to 100000 (default 64,
-256 above alpha = 100). ea: EA/(mu g l) (default 1e6), ei: EI/(mu g l^3) (default 0), dimensionless; with
+256 above alpha = 100; where the default is too coarse for the shape the point is solved again on the mesh
+with at most 0.1 rad per element, and refined_from names the default it replaced, else 0). ea: EA/(mu g l) (default 1e6), ei: EI/(mu g l^3) (default 0), dimensionless; with
 density (mu in kg/m) they are EA in N and EI in N m^2, converted with length and gravity. eigenvalues: how
 many of the lowest are listed (1 to 50; default 6 in the plane, 12 and every unstable one in space).
 accuracy: of the shooting seed's y_free. pointwise_strain: the locking-prone plain Green strain, for comparison.
 model: space=3 only, "ancf" (default) or "lumped"; with "lumped" elements counts the beads (default 400, ei
 must be 0).
-Returns a record: alpha, mode, elements, space (in space also model), the statics (y_free, y_free_shooting, x_free, min_tension,
+Returns a record: alpha, mode, elements, refined_from, space (in space also model), the statics (y_free, y_free_shooting, x_free, min_tension,
 max_tension_error, newton_iterations, warnings, q: the discrete equilibrium), eigenvalues, unstable_count and
 verdict ("stable", "divergence" or "flutter"). In the plane: eigenvalues real in g/l, ascending,
 eigenvectors (columns, M-orthonormal), inertia_unstable_count, si (as `--json` prints it). In space:

@@ -390,5 +390,38 @@ TEST(SharpCorners, ACoarseMeshIsRefusedNamingTheMeshThatFollowsTheShape) {
   EXPECT_NEAR(elements_to_follow(e, options.shooting), 50000, 2500);
 }
 
+// With refine_mesh_for_shape, analyze_mode solves such a point again on the mesh that follows the shape and
+// says so: mode 8 at alpha 500 fails on 256 elements (0.9 rad per element length) and gives the same answer
+// as a direct solve on elements_to_follow's mesh, bit for bit, which agrees with the continuum (7 unstable
+// directions, y_free within 1e-5 of the shooting's; measured 5.4e-8). A point that converges on its mesh is
+// kept there although its tangent turns by more than kMaxTurnPerElement (mode 8 at alpha 400: 0.7 rad per
+// element), so the rule is not a test run before the first attempt.
+TEST(SharpCorners, AnalyzeModeRefinesAMeshTooCoarseForTheShapeWhenAllowed) {
+  AnalysisOptions options = options_with(256);
+  options.refine_mesh_for_shape = true;
+  const shooting::Equilibrium e = shooting::ShootingSolver(options.shooting).solve(500.0, 8);
+  const EquilibriumStability r = analyze_mode(500.0, 8, options);
+  EXPECT_EQ(r.refined_from, 256);
+  EXPECT_EQ(r.elements, elements_to_follow(e, options.shooting));
+  EXPECT_EQ(r.modal.unstable_count, 7);
+  EXPECT_EQ(r.modal.inertia_unstable, 7);
+  EXPECT_NEAR(r.y_free, e.y_free, 1e-5);
+  ASSERT_FALSE(r.warnings.empty());
+  EXPECT_NE(r.warnings.back().find("solved on " + std::to_string(r.elements)), std::string::npos) << r.warnings.back();
+
+  AnalysisOptions given = options_with(r.elements);
+  const EquilibriumStability direct = analyze_mode(500.0, 8, given);
+  EXPECT_EQ(direct.refined_from, 0);
+  EXPECT_EQ(direct.y_free, r.y_free);
+  EXPECT_EQ(direct.modal.eigenvalues, r.modal.eigenvalues);
+
+  const shooting::Equilibrium sharp = shooting::ShootingSolver(options.shooting).solve(400.0, 8);
+  ASSERT_GT(elements_to_follow(sharp, options.shooting), 256);
+  const EquilibriumStability kept = analyze_mode(400.0, 8, options);
+  EXPECT_EQ(kept.refined_from, 0);
+  EXPECT_EQ(kept.elements, 256);
+  EXPECT_EQ(kept.modal.unstable_count, 7);
+}
+
 }  // namespace
 }  // namespace helicoseir::ancf

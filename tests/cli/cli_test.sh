@@ -142,7 +142,13 @@ check "stability near alpha_10 reached" 0 '"inertia_unstable_count": 9,' -- stab
 # y_free to 1e-4 (measured 9.3e-6) and 9 unstable directions in the plane, by Spectra and by the LDL^T inertia.
 "$bin" stability --alpha 1e4 --mode 10 --json >"$work/mode10.json" 2>"$work/mode10.err"
 expect "stability mode 10 at 1e4 converges" test $? -eq 0
-expect "stability mode 10 at 1e4 says it refined the mesh" grep -qE "warning: the statics did not converge on the default 256 elements, too few for the shape: solved on [0-9]{5} " "$work/mode10.err"
+expect "stability mode 10 at 1e4 says it refined the mesh" grep -qE "warning: the statics did not converge on 256 elements of the ANCF cable, too few for the shape: solved on [0-9]{5} " "$work/mode10.err"
+expect "stability mode 10 at 1e4 lists the refinement among its warnings" grep -q '"the statics did not converge on 256 elements' "$work/mode10.json"
+# In space the planar statics take the same refinement (they exited 3 naming the element count), and the
+# spectrum is that of the refined mesh: the continuum's 9 negative directions in each block (mode 10 at
+# 1e3, 4799 elements, about a second).
+check "stability --3d refines a mesh too coarse for the shape" 0 "elements +4799 ANCF elements" -- stability --3d --alpha 1e3 --mode 10
+check "stability --3d on the refined mesh has the continuum's counts" 0 "negative stiffness +9 in plane, 9 out of plane" -- stability --3d --alpha 1e3 --mode 10
 if command -v python3 >/dev/null; then
   "$bin" diagram --modes 10 --alpha-max 1e4 --out "$work/diagram10" >/dev/null 2>&1
   expect "stability mode 10 at 1e4 is the diagram's" python3 -c "

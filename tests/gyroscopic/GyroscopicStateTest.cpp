@@ -178,6 +178,32 @@ TEST(GyroscopicState, CoarseMeshFalseDivergenceIsFlagged) {
   EXPECT_EQ(continuum_negative_count(0, 10.0), 2);  // alpha_1 = 1.45, alpha_2 = 7.62 below 10
 }
 
+// A state whose default mesh is too coarse for its shape (mode 10 at alpha 1e3: 1.9 rad per element on
+// 256 elements, where the planar statics fail) is solved, with refine_mesh_for_shape, on the mesh that
+// follows it, planar statics and spectrum alike: the continuum's 9 negative directions in each block, and
+// the spectrum of a direct solve on that mesh, bit for bit (the spectrum of the refined q on the model in
+// space of the coarse mesh could not even be formed).
+TEST(GyroscopicState, AMeshTooCoarseForTheShapeIsRefinedWhenAllowed) {
+  ancf::AnalysisOptions analysis;
+  analysis.elements = 256;
+  analysis.refine_mesh_for_shape = true;
+  const GyroscopicState s = analyze_state(analysis, 1e3, 10, {});
+  ASSERT_TRUE(s.converged()) << s.detail;
+  EXPECT_EQ(s.planar.refined_from, 256);
+  EXPECT_GT(s.elements, 256);
+  EXPECT_EQ(s.elements, s.planar.elements);
+  EXPECT_EQ(s.spectrum.negative_in_plane, 9);
+  EXPECT_EQ(s.spectrum.negative_out_of_plane, 9);
+  EXPECT_TRUE(s.warnings.empty());
+  const GyroscopicState direct = state_of(1e3, 10, s.elements, {});
+  EXPECT_EQ(direct.planar.refined_from, 0);
+  EXPECT_EQ(direct.spectrum.eigenvalues, s.spectrum.eigenvalues);
+  analysis.refine_mesh_for_shape = false;
+  const GyroscopicState kept = analyze_state(analysis, 1e3, 10, {});
+  EXPECT_EQ(kept.failure, StateFailure::Statics);
+  EXPECT_NE(kept.detail.find("use --elements " + std::to_string(s.elements)), std::string::npos) << kept.detail;
+}
+
 TEST(GyroscopicState, InvalidInputThrows) {
   EXPECT_THROW(analyze_state(ancf::AnalysisOptions{}, -1.0, 1, {}), InputError);
   EXPECT_THROW(analyze_state(ancf::AnalysisOptions{}, 5.0, -1, {}), InputError);

@@ -115,6 +115,18 @@ def test_planar_stability_agrees_with_the_command_line(cli, alpha, mode):
     assert r.eigenvectors.shape == (r.q.shape[0], len(r.eigenvalues))
 
 
+# A point whose default mesh (256 elements above alpha = 100) is too coarse for its shape is solved again on
+# the mesh that follows it, as by the command line: mode 8 at alpha 500, with the continuum's 7 unstable
+# directions there.
+def test_stability_refines_a_default_mesh_too_coarse_for_the_shape(cli):
+    r = helicoseir.stability(alpha=500.0, mode=8)
+    j = cli.json("stability", "--alpha", 500, "--mode", 8)
+    assert r.refined_from == 256 and r.elements > 256
+    assert r.elements == j["elements"]
+    assert r.unstable_count == j["unstable_count"] == 7
+    assert any("solved on %d" % r.elements in w for w in r.warnings)
+
+
 def test_planar_stability_si_input(cli):
     r = helicoseir.stability(omega=12.0, mode=2, elements=24)
     j = cli.json("stability", "--omega", 12, "--mode", 2, "--elements", 24)
