@@ -36,7 +36,7 @@ struct StabilityOptions {
   double alpha_max = 50.0;
   std::optional<double> omega_max;   // sweep: alpha_max in rad/s, with the scales of `input`
   int points = 50;
-  std::optional<int> elements;       // default: report::default_elements(the largest alpha asked for)
+  std::optional<int> elements;       // default: report::default_mesh(the largest alpha asked for)
   StiffnessInput stiffness;          // --ea, --ei, --density (default EA/(mu g l) = 1e6, EI = 0)
   std::optional<int> eigenvalues;    // listed: default 6 in the plane, 12 in space
   bool three_d = false;              // the chain in space: the gyroscopic spectrum of the planar equilibrium
@@ -60,17 +60,12 @@ void exclude_each_other(const std::vector<CLI::Option*>& one, const std::vector<
 
 lumped::ModelKind model_kind(const StabilityOptions& o) { return lumped::parse_model_kind(o.model); }
 
-// The default --elements: the planar rule (report::default_elements), or the lumped chain's beads.
-int default_mesh(const StabilityOptions& o, double largest_alpha) {
-  return model_kind(o) == lumped::ModelKind::Lumped ? report::kDefaultBeads : report::default_elements(largest_alpha);
-}
-
 ancf::AnalysisOptions analysis_options(const StabilityOptions& o) {
   ancf::AnalysisOptions a;
   const double largest_alpha = o.mode      ? o.input.resolved_alpha()
                                : o.omega_max ? o.input.alpha_from_si("--omega-max", *o.omega_max)
                                              : o.alpha_max;
-  a.elements = o.elements ? *o.elements : default_mesh(o, largest_alpha);
+  a.elements = o.elements ? *o.elements : report::default_mesh(model_kind(o), o.three_d, largest_alpha);
   // A single point on the default mesh may be solved again on the mesh that follows its shape; a mesh the
   // user gave is kept (the failure names the one to give), and a sweep's points share one mesh.
   a.refine_mesh_for_shape = o.mode.has_value() && !o.elements;
@@ -234,7 +229,7 @@ void register_stability(CLI::App& app, Action& action) {
   auto* points = cmd->add_option("--points", o->points, "sweep: points per branch, 1 to 10000 (default 50)")
                      ->transform(integer_in(1, 10000));
   cmd->add_option("--elements", o->elements, "ANCF elements, 1 to " + std::to_string(kMaxElements) +
-                                                  " (default 64; 256 above alpha = 100, where high modes turn sharply; one point that does not converge on the "
+                                                  " (default 64, with --3d 128, which the flutter windows' edges need; 256 above alpha = 100, where high modes turn sharply; one point that does not converge on the "
                                                   "default is solved again on a mesh with at most " + format_number(ancf::kMaxTurnPerElement, 2) +
                                                   " rad of turn per element); "
                                                   "with --model lumped the beads (default " +

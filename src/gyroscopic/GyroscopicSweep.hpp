@@ -36,10 +36,12 @@ struct GyroscopicSweepOptions {
   double alpha_max = 60.0;
   double step = 0.25;                     // uniform sampling in alpha
   double narrowest_window = 0.01;         // refine until windows this wide cannot hide between samples
-  double edge_tolerance = 1e-4;           // each edge bracketed to this width (the midpoint reported)
+  double edge_tolerance = 2e-5;           // each edge bracketed to this width (the midpoint reported):
+                                          // within 1e-5, and 2.5e-5 of mesh error on 128 elements
   int threads = 0;                        // 0: std::thread::hardware_concurrency()
   lumped::ModelKind model = lumped::ModelKind::Ancf;  // the discretization (analysis.elements: its beads)
-  ancf::AnalysisOptions analysis;
+  ancf::AnalysisOptions analysis;         // its 64 elements; the command line and reproduce take 128
+                                          // (report::default_elements_in_space), which the edges need
   GyroscopicOptions spectrum;             // eigenvectors are not kept in the samples
 
   void validate() const;                  // InputError naming the option, its value and the valid range

@@ -32,10 +32,10 @@ struct ChainKeywords {
   lumped::ModelKind model = lumped::ModelKind::Ancf;  // space=3 only
 };
 
-ancf::AnalysisOptions analysis_options(const ChainKeywords& k, double alpha, const PhysicalScales& s) {
+ancf::AnalysisOptions analysis_options(const ChainKeywords& k, bool in_space, double alpha, const PhysicalScales& s) {
   ancf::AnalysisOptions a;
-  const int default_mesh = k.model == lumped::ModelKind::Lumped ? report::kDefaultBeads : report::default_elements(alpha);
-  a.elements = k.elements ? integer_in("--elements", *k.elements, 1, kMaxElements) : default_mesh;
+  a.elements = k.elements ? integer_in("--elements", *k.elements, 1, kMaxElements)
+                          : report::default_mesh(k.model, in_space, alpha);
   a.refine_mesh_for_shape = !k.elements;  // as the command line's single point
   check_stiffness_keywords(k.stiffness);
   a.axial_stiffness = k.stiffness.axial_ratio(s, a.axial_stiffness);  // default: the analysis's 1e6
@@ -155,11 +155,11 @@ py::object stability(std::optional<double> alpha, long long mode, std::optional<
   if (space == 2) {
     if (damping != 0.0) throw InputError("--damping requires --3d");
     if (model) throw InputError("--model requires --3d");
-    const report::StabilityReportSettings settings{.scales = s, .analysis = analysis_options(k, a, s),
+    const report::StabilityReportSettings settings{.scales = s, .analysis = analysis_options(k, false, a, s),
                                                    .si = omega.has_value()};
     return in_plane(a, n, settings, pointwise_strain);
   }
-  report::GyroscopicReportSettings settings{.scales = s, .si = omega.has_value(), .analysis = analysis_options(k, a, s),
+  report::GyroscopicReportSettings settings{.scales = s, .si = omega.has_value(), .analysis = analysis_options(k, true, a, s),
                                             .model = k.model, .gyroscopic = {}};
   return in_space(a, n, settings, damping, eigenvalues, pointwise_strain);
 }
@@ -185,8 +185,8 @@ the rotation symmetry removed.
 
 alpha (0 < alpha <= 1e4) or omega (rad/s) with length (m) and gravity (m/s^2); mode: n >= 1, or 0 for the
 vertical state, at most 63. damping: gamma of D = gamma M relative to the rotating frame, space=3 only,
-0 to 1000, in sqrt(g/l), or in 1/s with omega. elements: 1 to 100000 (default 64,
-256 above alpha = 100; where the default is too coarse for the shape the point is solved again on the mesh
+0 to 1000, in sqrt(g/l), or in 1/s with omega. elements: 1 to 100000 (default 64, 128
+in space, 256 above alpha = 100; where the default is too coarse for the shape the point is solved again on the mesh
 with at most 0.1 rad per element, and refined_from names the default it replaced, else 0). ea: EA/(mu g l) (default 1e6), ei: EI/(mu g l^3) (default 0), dimensionless; with
 density (mu in kg/m) they are EA in N and EI in N m^2, converted with length and gravity. eigenvalues: how
 many of the lowest are listed (1 to 50; default 6 in the plane, 12 and every unstable one in space).

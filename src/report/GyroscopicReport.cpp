@@ -7,6 +7,7 @@
 #include "common/Errors.hpp"
 #include "common/Format.hpp"
 #include "gyroscopic/ModelFamily.hpp"
+#include "report/StabilityReport.hpp"
 #include "report/TextTable.hpp"
 #include "shooting/ContinuumReference.hpp"
 
@@ -153,6 +154,11 @@ void require_model_options(lumped::ModelKind model, const ancf::AnalysisOptions&
 std::string mesh_text(lumped::ModelKind model, int elements) {
   return model == lumped::ModelKind::Lumped ? std::to_string(elements) + " beads (lumped chain)"
                                             : std::to_string(elements) + " ANCF elements";
+}
+
+int default_mesh(lumped::ModelKind model, bool in_space, double alpha) {
+  if (model == lumped::ModelKind::Lumped) return kDefaultBeads;
+  return in_space ? default_elements_in_space(alpha) : default_elements(alpha);
 }
 
 std::string verdict_name(gyroscopic::Verdict verdict) {

@@ -34,6 +34,9 @@ void require_model_options(lumped::ModelKind model, const ancf::AnalysisOptions&
 
 // The discretization in words: "64 ANCF elements" or "400 beads (lumped chain)".
 std::string mesh_text(lumped::ModelKind model, int elements);
+// The mesh without --elements: in the plane default_elements, in space default_elements_in_space, or the
+// lumped chain's beads (StabilityReport.hpp).
+int default_mesh(lumped::ModelKind model, bool in_space, double alpha);
 
 // "stable", "flutter" or "divergence".
 std::string verdict_name(gyroscopic::Verdict verdict);

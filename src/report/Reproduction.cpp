@@ -136,7 +136,7 @@ std::string spatial_section(const fs::path& out, const shooting::ShootingOptions
   sweep.modes.clear();  // its default is modes 1-5 without the vertical state
   for (int m = 0; m <= kLastMode; ++m) sweep.modes.push_back(m);
   sweep.alpha_max = kDiagramAlphaMax;
-  sweep.analysis.elements = default_elements(kDiagramAlphaMax);
+  sweep.analysis.elements = default_elements_in_space(kDiagramAlphaMax);
   sweep.analysis.shooting = seed;
   sweep.validate();
   const fs::path dir = stage_folder(out, "stability3d");

@@ -312,6 +312,8 @@ std::string eigen_table(const ancf::EquilibriumStability& p, const StabilityRepo
 
 int default_elements(double alpha) { return alpha > 100.0 ? 256 : 64; }
 
+int default_elements_in_space(double alpha) { return alpha > 100.0 ? 256 : 128; }
+
 nlohmann::ordered_json point_json(const ancf::EquilibriumStability& r, const StabilityReportSettings& settings) {
   nlohmann::ordered_json j;
   j["alpha"] = round_significant(r.alpha);

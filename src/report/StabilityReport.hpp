@@ -25,6 +25,10 @@ struct StabilityReportSettings {
 // The elements of `stability` without --elements: 64, or 256 above alpha = 100, where high modes turn too
 // sharply for 64 elements (see README, statics).
 int default_elements(double alpha);
+// The ANCF elements of `stability --3d` (and reproduce's chain in space) without --elements: 128, or 256 above
+// alpha = 100. The flutter windows' edges need the finer mesh: 64 elements leave them up to 4.0e-4 from
+// the converged edges, 128 within 2.5e-5 (README, mesh convergence in space).
+int default_elements_in_space(double alpha);
 // The lumped chain's beads without --elements: its edges of the flutter windows converge at second order in
 // 1/N, and on 400 beads they agree with the ANCF cable's within 1e-2 (tests/lumped/LumpedAgreementTest).
 inline constexpr int kDefaultBeads = 400;

@@ -82,11 +82,11 @@ expect "table eigenvalues are the json's" awk -v json="$(jq -r '.eigenvalues[] |
     if (off(v[1], $2) || off(v[2], $3)) bad++ }
   END { exit !(rows == n && n > 0 && bad == 0) }' "$work/flutter.txt"
 
-# --eigenvectors: one row per node and listed eigenvector (64 elements: 65 nodes), the top fixed; checked
+# --eigenvectors: one row per node and listed eigenvector (128 elements in space: 129 nodes), the top fixed; checked
 # before any work; only with --3d.
 "$bin" stability --3d --alpha 20 --mode 2 --eigenvalues 3 --eigenvectors "$work/vectors.csv" >/dev/null 2>&1
 expect "eigenvectors header" test "$(head -1 "$work/vectors.csv")" = "k,re_lambda,im_lambda,s,x,y,z,dx_re,dy_re,dz_re,dx_im,dy_im,dz_im"
-expect "eigenvectors rows" test "$(($(wc -l <"$work/vectors.csv") - 1))" -eq $((65 * 3))
+expect "eigenvectors rows" test "$(($(wc -l <"$work/vectors.csv") - 1))" -eq $((129 * 3))
 expect "eigenvectors top fixed" test "$(awk -F, '$4 == 0 && ($8 != 0 || $9 != 0 || $10 != 0 || $11 != 0 || $12 != 0 || $13 != 0)' "$work/vectors.csv" | wc -l)" -eq 0
 check "eigenvectors unwritable" 2 "cannot write" -- stability --3d --alpha 20 --mode 2 --eigenvectors /proc/none/v.csv
 # In the plane: a row per node and listed eigenvector, the negative eigenvalues those of the JSON's
@@ -115,7 +115,7 @@ expect "windows header" test "$(head -1 "$work/s1/flutter_windows.csv")" = "mode
 expect "mode 2 window edges" awk -F, 'NR > 1 && $1 == 2 { n++; ok = $2 > 19.378 && $2 < 19.398 && $3 > 20.855 && $3 < 20.875 }
   END { exit !(n == 1 && ok) }' "$work/s1/flutter_windows.csv"
 expect "stability3d.csv fixed columns" awk -F, '{ c[NF]++ } END { n = 0; for (k in c) n++; exit !(n == 1 && NF == 26) }' "$work/s1/stability3d.csv"
-expect "no mesh flags on 64 elements" awk -F, 'NR > 1 && $26 != "" { bad++ } END { exit bad > 0 }' "$work/s1/stability3d.csv"
+expect "no mesh flags on 128 elements" awk -F, 'NR > 1 && $26 != "" { bad++ } END { exit bad > 0 }' "$work/s1/stability3d.csv"
 expect "stability3d.csv verdicts" awk -F, 'NR > 1 && $4 != "stable" && $4 != "flutter" && $4 != "divergence" { bad++ } END { exit bad > 0 }' "$work/s1/stability3d.csv"
 listed() { sed -n 's/.*wrote [^{]*{\(.*\)}$/\1/p' "$1" | tr ',' '\n' | LC_ALL=C sort; }
 expect "wrote lists every file" test "$(listed "$work/s1.out")" = "$(ls -A "$work/s1" | LC_ALL=C sort)"
@@ -138,7 +138,7 @@ check "lumped refuses ei" 2 "--ei: EI/\(mu g l\^3\) = 0.01 is out of range with 
 check "lumped refuses pointwise strain" 2 "--pointwise-strain: .*valid only with --model ancf" -- stability --3d --mode 1 --alpha 5 --model lumped --pointwise-strain
 json --alpha 20 --mode 2 --model lumped >"$work/lumped.json"
 expect "lumped json names its model and beads" holds '.model == "lumped" and .elements == 400' "$work/lumped.json"
-expect "ancf json names its model" holds '.model == "ancf" and .elements == 64' "$work/flutter.json"
+expect "ancf json names its model" holds '.model == "ancf" and .elements == 128' "$work/flutter.json"
 "$bin" stability --3d --alpha 20 --mode 2 --model lumped >"$work/lumped.txt" 2>/dev/null
 expect "lumped table names the beads" grep -qE '^elements +400 beads \(lumped chain\)$' "$work/lumped.txt"
 "$bin" stability --3d --alpha 20 --mode 2 --model lumped --elements 100 --eigenvalues 2 --eigenvectors "$work/lumped_vectors.csv" >/dev/null 2>&1
