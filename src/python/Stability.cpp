@@ -189,7 +189,7 @@ vertical state, at most 63. damping: gamma of D = gamma M relative to the rotati
 density (mu in kg/m) they are EA in N and EI in N m^2, converted with length and gravity. eigenvalues: how
 many of the lowest are listed (1 to 50; default 6 in the plane, 12 and every unstable one in space).
 accuracy: of the shooting seed's y_free. pointwise_strain: the locking-prone plain Green strain, for comparison.
-model: space=3 only, "ancf" (default) or "lumped"; with "lumped" elements counts the beads (default 400, ei
+model: space=3 only, "ancf" (default) or "lumped"; with "lumped" elements counts the beads (default 1600, ei
 must be 0).
 Returns a record: alpha, mode, elements, space (in space also model), the statics (y_free, y_free_shooting, x_free, min_tension,
 max_tension_error, newton_iterations, warnings, q: the discrete equilibrium), eigenvalues, unstable_count and

@@ -32,7 +32,7 @@ gyroscopic::GyroscopicState analyze_gyroscopic_point(double alpha, int mode, con
 // have (a bending stiffness, the ANCF strain interpolation).
 void require_model_options(lumped::ModelKind model, const ancf::AnalysisOptions& analysis);
 
-// The discretization in words: "64 ANCF elements" or "400 beads (lumped chain)".
+// The discretization in words: "64 ANCF elements" or "1600 beads (lumped chain)".
 std::string mesh_text(lumped::ModelKind model, int elements);
 
 // "stable", "flutter" or "divergence".

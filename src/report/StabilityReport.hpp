@@ -25,9 +25,15 @@ struct StabilityReportSettings {
 // The elements of `stability` without --elements: 64, or 256 above alpha = 100, where high modes turn too
 // sharply for 64 elements (see README, statics).
 int default_elements(double alpha);
-// The lumped chain's beads without --elements: its edges of the flutter windows converge at second order in
-// 1/N, and on 400 beads they agree with the ANCF cable's within 1e-2 (tests/lumped/LumpedAgreementTest).
-inline constexpr int kDefaultBeads = 400;
+// The lumped chain's beads without --elements. Not fewer: at mode n's branch point two rotating-frame frequencies
+// omega - W_(n-m) and W_(n+m) - omega of opposite Krein signature nearly coincide (the zeros of J0 are nearly
+// evenly spaced; for n = 5, m = 1 the continuum's W_6 + W_4 - 2 W_5 is 3.8e-4), and the beads lower W_(n+m)
+// at second order in 1/N: on 400 and 800 beads that reverses the pair, which then collides on the bent branch
+// (400 beads: a false window [55.738, 55.822] of mode 5); on 1600 every pair of modes 2-5 keeps the continuum's
+// order (tests/lumped). There the window map of modes 1-5 to alpha = 60 has the ANCF cable's windows, edges
+// within 1.5e-3, at 2.1 times the sweep time of 400 beads (README, the lumped cross-check). Not more either:
+// on 3200 the stiff springs' round-off (EA / h = 3.2e9) moves the edges off by up to 3.7e-3 again.
+inline constexpr int kDefaultBeads = 1600;
 
 // One equilibrium: eigenvalues in g/l; with SI input (settings.si) the SI values under "si".
 nlohmann::ordered_json point_json(const ancf::EquilibriumStability& point, const StabilityReportSettings& settings);

@@ -127,7 +127,7 @@ expect "no-figures: wrote lists every file" test "$(listed "$work/nofig.out")" =
 mkdir -p "$work/cwd" && (cd "$work/cwd" && sweep >"$work/cwd.out" 2>/dev/null)
 expect "no --out: the current folder, said" test -s "$work/cwd/flutter_windows.csv" -a -n "$(grep -F 'wrote ./{' "$work/cwd.out")"
 
-# --model lumped, the second discretization (a bead-spring chain, 400 beads by default): bad input, then through
+# --model lumped, the second discretization (a bead-spring chain, 1600 beads by default): bad input, then through
 # the command line the agreement issue 12 asks of the two models: the same verdicts and negative counts at
 # sampled states (the paper's cases among them, every window of modes 2-4 visited), the growth inside the
 # windows of modes 2-4 within 1% (not at mode 4's second window, 0.043 wide: its edges move by 1e-2 with the
@@ -137,10 +137,10 @@ check "model without --3d" 2 "--model requires --3d" -- stability --mode 1 --alp
 check "lumped refuses ei" 2 "--ei: EI/\(mu g l\^3\) = 0.01 is out of range with --model lumped; valid: 0" -- stability --3d --mode 1 --alpha 5 --model lumped --ei 0.01
 check "lumped refuses pointwise strain" 2 "--pointwise-strain: .*valid only with --model ancf" -- stability --3d --mode 1 --alpha 5 --model lumped --pointwise-strain
 json --alpha 20 --mode 2 --model lumped >"$work/lumped.json"
-expect "lumped json names its model and beads" holds '.model == "lumped" and .elements == 400' "$work/lumped.json"
+expect "lumped json names its model and beads" holds '.model == "lumped" and .elements == 1600' "$work/lumped.json"
 expect "ancf json names its model" holds '.model == "ancf" and .elements == 64' "$work/flutter.json"
 "$bin" stability --3d --alpha 20 --mode 2 --model lumped >"$work/lumped.txt" 2>/dev/null
-expect "lumped table names the beads" grep -qE '^elements +400 beads \(lumped chain\)$' "$work/lumped.txt"
+expect "lumped table names the beads" grep -qE '^elements +1600 beads \(lumped chain\)$' "$work/lumped.txt"
 "$bin" stability --3d --alpha 20 --mode 2 --model lumped --elements 100 --eigenvalues 2 --eigenvectors "$work/lumped_vectors.csv" >/dev/null 2>&1
 expect "lumped eigenvectors: a row per bead and the top" test "$(($(wc -l <"$work/lumped_vectors.csv") - 1))" -eq $((101 * 2))
 expect "lumped eigenvectors: the top fixed" test "$(awk -F, '$4 == 0 && ($8 != 0 || $9 != 0 || $10 != 0 || $11 != 0 || $12 != 0 || $13 != 0)' "$work/lumped_vectors.csv" | wc -l)" -eq 0
@@ -162,7 +162,7 @@ expect "lumped sweep: mode 2's window as the ANCF cable's" awk -F, '
   function off(a, b, tolerance) { return (a - b > tolerance || b - a > tolerance) }
   END { exit !(n[1] == 1 && n[2] == 1 && !off(start[1], start[2], 1e-2) && !off(end[1], end[2], 1e-2) &&
                !off(growth[2] / growth[1], 1, 1e-2)) }' "$work/s1/flutter_windows.csv" "$work/lumped/flutter_windows.csv"
-expect "lumped sweep report names the beads" grep -qF "400 beads (lumped chain)" "$work/lumped/report.md"
+expect "lumped sweep report names the beads" grep -qF "1600 beads (lumped chain)" "$work/lumped/report.md"
 
 # A coarse mesh ends (a 16-element sweep of modes 1-5 was reported to hang; measured: 19 s on one thread to
 # alpha 60, 43 s to alpha 200): within 120 s, exit 3 naming the states whose statics fail. The state next

@@ -10,6 +10,10 @@
 #include <vector>
 
 #include "gyroscopic/GyroscopicSpectrum.hpp"
+#include "gyroscopic/GyroscopicState.hpp"
+#include "gyroscopic/GyroscopicSweep.hpp"
+#include "lumped/ModelKind.hpp"
+#include "report/StabilityReport.hpp"
 #include "LumpedStates.hpp"
 
 namespace helicoseir::lumped {
@@ -110,6 +114,34 @@ TEST(LumpedAgreement, ModeTwoFlutterWindowEdgesWithinOneHundredth) {
 
 TEST(LumpedAgreement, ModeThreeFlutterWindowEdgesWithinOneHundredth) {
   expect_edges_agree({Edge{3, 51.5, 52.0}, Edge{3, 55.5, 56.0}});
+}
+
+// The default chain next to mode 5's branch point, where two frequencies of opposite Krein signature nearly
+// coincide (LumpedConvergence.TheDefaultBeadsKeepTheOrderOfTheFrequencyPairsAtEveryBranchPoint): the sweep of
+// mode 5 to alpha = 57 (a state 0.005 above alpha_5, the uniform samples, the refinement where such pairs
+// close) converges without a window, and at each of its states the ANCF cable gives the same verdict. On 400
+// beads the pairs are reversed and the sweep opens a window at alpha_5 (measured [55.738, 55.861], two states
+// failing beyond it) where the ANCF cable is stable.
+TEST(LumpedAgreement, TheDefaultChainHasTheAncfVerdictsNextToModeFivesBranchPoint) {
+  gyroscopic::GyroscopicSweepOptions o;
+  o.modes = {5};
+  o.alpha_max = 57.0;
+  o.model = ModelKind::Lumped;
+  o.analysis.elements = report::kDefaultBeads;
+  const gyroscopic::GyroscopicBranch beads = gyroscopic::gyroscopic_sweep(o).branches.at(0);
+  for (const gyroscopic::BranchFailure& f : beads.failures) std::printf("failure at %.6f: %s\n", f.alpha, f.detail.c_str());
+  for (const gyroscopic::FlutterWindow& w : beads.windows) std::printf("window [%.6f, %.6f]\n", w.alpha_start, w.alpha_end);
+  EXPECT_EQ(beads.status, gyroscopic::BranchStatus::Converged);
+  EXPECT_TRUE(beads.windows.empty());
+  ASSERT_GE(beads.samples.size(), 5u);
+  const ancf::AnalysisOptions ancf_mesh;  // the ANCF cable's default 64 elements
+  for (const gyroscopic::GyroscopicSample& sample : beads.samples) {
+    const gyroscopic::GyroscopicState ancf = gyroscopic::analyze_state(ancf_mesh, sample.alpha, 5, {});
+    ASSERT_TRUE(ancf.converged()) << sample.alpha << ": " << ancf.detail;
+    EXPECT_EQ(static_cast<int>(sample.spectrum.verdict), static_cast<int>(ancf.spectrum.verdict)) << sample.alpha;
+  }
+  std::printf("mode 5 to alpha 57 on %d beads: %zu states, the ANCF verdict at each\n", report::kDefaultBeads,
+              beads.samples.size());
 }
 
 }  // namespace

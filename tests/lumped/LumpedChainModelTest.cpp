@@ -25,6 +25,7 @@
 #include "linear/BesselLinearization.hpp"
 #include "lumped/LumpedChainModel.hpp"
 #include "lumped/ModelKind.hpp"
+#include "report/StabilityReport.hpp"
 #include "shooting/ContinuumReference.hpp"
 #include "shooting/ShootingSolver.hpp"
 #include "support/FiniteDifference.hpp"
@@ -321,6 +322,55 @@ TEST(LumpedConvergence, BranchPointsConvergeToTheContinuumAtSecondOrder) {
       EXPECT_LT(shifts.back(), 0.0) << mode << " " << beads;
     }
     for (std::size_t k = 1; k < shifts.size(); ++k) EXPECT_NEAR(observed_order(shifts[k - 1], shifts[k]), 2.0, 0.1) << mode;
+  }
+}
+
+// The hanging chain's lateral frequencies W_1 .. W_count on `beads` (omega = 0, the CLI's EA = 1e6), ascending.
+std::vector<double> hanging_frequencies(int beads, int count) {
+  const LumpedChainModel<2> model(chain::dimensionless_chain(0.0), beads);
+  ancf::StabilityOptions options;
+  options.eigenvalues = count;
+  options.tolerance = 1e-13;
+  const ancf::ModalResult modes = ancf::modal_analysis(model.tangent_stiffness(model.vertical_state()), model.mass(), -1.0, options);
+  std::vector<double> w;
+  for (int k = 0; k < count; ++k) w.push_back(std::sqrt(modes.eigenvalues.at(k)));
+  return w;
+}
+
+// At mode n's branch point (omega = W_n) the vertical state's rotating-frame frequencies omega - W_(n-m) and
+// W_(n+m) - omega have opposite Krein signature and nearly coincide (the zeros of J0 are nearly evenly
+// spaced): their difference d = W_(n+m) + W_(n-m) - 2 W_n is positive in the continuum (3.8e-4 for n = 5,
+// m = 1, the smallest of modes 1-5). On the bent branch that gap widens; where the beads reverse it (they
+// lower the high W_k at second order in 1/N), the pair crosses on the branch, and crossing it collides:
+// a false flutter window next to the branch point (mode 5 on 400 beads: [55.738, 55.822], the pairs m = 2 at
+// frequency pi and m = 3 at 3 pi / 2; measured d = -1.7e-3, -6.8e-3, -1.5e-2, -2.0e-2 for m = 1..4). Mode 4's
+// m = 1, 2 are reversed on 400 beads too (-4.8e-4, -1.3e-3) and mode 5's m = 1, 2 on 800 (-1.3e-4, -3.1e-4),
+// but no window shows there above alpha_n: the chain's branch point lies 0.017 and 0.014 below alpha_n, and
+// no state is computed below alpha_n, where the continuum has no such mode. The default beads keep every pair
+// of modes 2-5 in the continuum's order (measured d = 2.6e-4 for n = 5, m = 1 on 1600 beads, the closest);
+// the error of d falls at second order in 1/N (400 to 1600).
+TEST(LumpedConvergence, TheDefaultBeadsKeepTheOrderOfTheFrequencyPairsAtEveryBranchPoint) {
+  constexpr int kLastMode = 5;
+  const std::vector<double> coarse = hanging_frequencies(400, 2 * kLastMode - 1);
+  const std::vector<double> fine = hanging_frequencies(report::kDefaultBeads, 2 * kLastMode - 1);
+  const auto gap = [](const std::vector<double>& w, int n, int m) { return w[n + m - 1] + w[n - m - 1] - 2.0 * w[n - 1]; };
+  for (int n = 2; n <= kLastMode; ++n) {
+    for (int m = 1; m < n; ++m) {
+      const double continuum =
+          (linear::bessel_zero_j0(n + m) + linear::bessel_zero_j0(n - m) - 2.0 * linear::bessel_zero_j0(n)) / 2.0;
+      const double on_coarse = gap(coarse, n, m), on_fine = gap(fine, n, m);
+      const double order = std::log(std::abs(on_coarse - continuum) / std::abs(on_fine - continuum)) /
+                           std::log(report::kDefaultBeads / 400.0);
+      std::printf("mode %d, m = %d: d continuum %.4e, 400 beads %.4e, %d beads %.4e, order %.3f\n", n, m, continuum,
+                  on_coarse, report::kDefaultBeads, on_fine, order);
+      ASSERT_GT(continuum, 0.0) << n << " " << m;
+      EXPECT_GT(on_fine, 0.0) << n << " " << m;
+      EXPECT_NEAR(order, 2.0, 0.1) << n << " " << m;
+      // The diagnosis of the false window: on 400 beads every pair of mode 5 is reversed.
+      if (n == kLastMode) {
+        EXPECT_LT(on_coarse, 0.0) << m;
+      }
+    }
   }
 }
 

@@ -206,7 +206,7 @@ def test_stability_in_space_on_the_lumped_chain_agrees_with_the_command_line(cli
     # the default is the ANCF cable, and both give mode 2's flutter at alpha = 20 with growth within 1%
     default = helicoseir.stability(alpha=20.0, mode=2, space=3)
     beads = helicoseir.stability(alpha=20.0, mode=2, space=3, model="lumped")
-    assert default.model == "ancf" and beads.elements == 400
+    assert default.model == "ancf" and beads.elements == 1600
     assert default.verdict == beads.verdict == "flutter"
     assert beads.growth_rate == pytest.approx(default.growth_rate, rel=1e-2)
 
