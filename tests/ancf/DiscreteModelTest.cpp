@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include <Eigen/Eigenvalues>
@@ -86,6 +87,18 @@ TYPED_TEST(DiscreteModel, TheRotationAboutTheAxisIsASymmetry) {
     const double h = 1e-6;
     EXPECT_LT((g - (rotated(q, h) - rotated(q, -h)) / (2.0 * h)).norm(), 1e-9 * q.norm());
     EXPECT_LT(std::abs(g.dot(model.static_residual(q))), 1e-11 * g.norm() * model.static_residual(q).norm());
+    // The generator on the residual: R(rot(phi) q) = rot(phi) R(q), so the central difference of R along the
+    // rotation of the state by +-h is J R. Its truncation error is h^2/6 |J^3 R| = h^2/6 |J R| (J^3 = -J on
+    // (y, z)), 2e-13 |J R| at this h; the rounding of the two residuals, eps times their largest terms over h,
+    // dominates and stays below 64 eps |R|_inf / h (7e-8 here; measured 3.5e-9, while a wrong sign or
+    // component in J, or a residual that does not turn with the chain, errs by |J R|_inf = 1.9).
+    const Eigen::VectorXd r = model.static_residual(q);
+    const Eigen::VectorXd jr = model.rotation_generator(r);
+    const Eigen::VectorXd along =
+        (model.static_residual(rotated(q, h)) - model.static_residual(rotated(q, -h))) / (2.0 * h);
+    const double eps = std::numeric_limits<double>::epsilon();
+    EXPECT_LT((along - jr).lpNorm<Eigen::Infinity>(),
+              h * h / 6.0 * jr.lpNorm<Eigen::Infinity>() + 64.0 * eps * r.lpNorm<Eigen::Infinity>() / h);
   }
 }
 
@@ -106,13 +119,11 @@ TYPED_TEST(DiscreteModel, StaticsFindTheShootingFormInTheirDimension) {
     const Eigen::VectorXd kg = model.tangent_stiffness(s.q) * g;
     const Eigen::VectorXd mg = model.mass() * g;
     // The residual turns with the chain, R(rot q) = rot R(q), so K g = J R at every q: the tangent's
-    // derivative along the rotation holds to round-off, and at the statics' solution K g vanishes with the
-    // residual, which the solver left below its tolerance (how far below depends on its last step).
+    // derivative along the rotation holds to round-off (J itself is checked on the residual's own change
+    // along a rotation in TheRotationAboutTheAxisIsASymmetry; here R is at the solver's tolerance, below
+    // the rounding of such a difference).
     const Eigen::VectorXd jr = model.rotation_generator(model.static_residual(s.q));
     EXPECT_LT((kg - jr).norm(), 1e-9 * mg.norm());
-    const auto& c = model.chain();
-    const double force_scale = c.density * c.length * (c.gravity + c.omega * c.omega * c.length);
-    EXPECT_LE(jr.lpNorm<Eigen::Infinity>(), s.residual * force_scale * (1.0 + 1e-12));
   }
 }
 
