@@ -9,6 +9,7 @@
 #include "gyroscopic/GyroscopicSweep.hpp"
 #include "linear/BesselLinearization.hpp"
 #include "lumped/ModelKind.hpp"
+#include "report/StabilityReport.hpp"
 
 namespace helicoseir::gyroscopic {
 namespace {
@@ -141,10 +142,11 @@ TEST(GyroscopicSweep, TheBranchStartsAtTheModelsOwnBranchPoint) {
   }
 }
 
-// The lumped chain's sweep of modes 4 and 5 to alpha = 60 converges at every state and finds the ANCF
-// cable's windows at least 0.01 wide, edges within issue 12's 1e-2 (measured up to 3.3e-3). On 800 beads:
-// on 400 the chain's own branch points lie 0.017 (mode 4) and 0.056 (mode 5) below alpha_n, and its mode 5
-// starts in a window [55.738, 55.822] that 800 and 1600 beads and the ANCF cable do not have.
+// The default lumped chain's sweep of modes 4 and 5 to alpha = 60 converges at every state and finds the
+// ANCF cable's windows at least 0.01 wide, edges within issue 12's 1e-2 (measured up to 2.8e-4 on 1600
+// beads, 3.3e-3 on 800), the growth in mode 4's first window within 1% (measured 0.05%; not in its second,
+// where the growth next to the edges is round-off: README). On 400 beads the chain's mode 5 starts in a
+// window [55.738, 55.822] that 800 and 1600 beads and the ANCF cable do not have (tests/lumped).
 TEST(GyroscopicSweep, TheLumpedChainFindsTheAncfWindowsOfModesFourAndFive) {
   const auto wide = [](const GyroscopicSweep& s) {
     std::vector<FlutterWindow> out;
@@ -156,7 +158,7 @@ TEST(GyroscopicSweep, TheLumpedChainFindsTheAncfWindowsOfModesFourAndFive) {
   GyroscopicSweepOptions o = sweep_of({4, 5}, 60.0);
   const std::vector<FlutterWindow> ancf = wide(run(o));
   o.model = lumped::ModelKind::Lumped;
-  o.analysis.elements = 800;
+  o.analysis.elements = report::kDefaultBeads;
   const GyroscopicSweep beads = run(o);
   for (const GyroscopicBranch& b : beads.branches) EXPECT_EQ(b.status, BranchStatus::Converged) << b.mode;
   const std::vector<FlutterWindow> lumped = wide(beads);
@@ -167,6 +169,7 @@ TEST(GyroscopicSweep, TheLumpedChainFindsTheAncfWindowsOfModesFourAndFive) {
     EXPECT_NEAR(lumped[k].alpha_start, ancf[k].alpha_start, 1e-2) << k;
     EXPECT_NEAR(lumped[k].alpha_end, ancf[k].alpha_end, 1e-2) << k;
   }
+  EXPECT_NEAR(lumped[0].max_growth, ancf[0].max_growth, 1e-2 * ancf[0].max_growth);
 }
 
 bool same_samples(const GyroscopicBranch& x, const GyroscopicBranch& y) {
