@@ -37,7 +37,7 @@ struct GyroscopicSweepOptions {
   double step = 0.25;                     // uniform sampling in alpha
   double narrowest_window = 0.01;         // refine until windows this wide cannot hide between samples
   double edge_tolerance = 2e-5;           // each edge bracketed to this width (the midpoint reported):
-                                          // within 1e-5, and 2.5e-5 of mesh error on 128 elements
+                                          // within 1e-5, and 4e-5 of mesh error on 128 elements
   int threads = 0;                        // 0: std::thread::hardware_concurrency()
   lumped::ModelKind model = lumped::ModelKind::Ancf;  // the discretization (analysis.elements: its beads)
   ancf::AnalysisOptions analysis;         // its 64 elements; the command line and reproduce take 128

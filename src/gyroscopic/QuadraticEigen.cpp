@@ -69,7 +69,7 @@ std::vector<Complex> hamiltonian_symmetrized(const Eigen::VectorXcd& l) {
   std::vector<Complex> out(static_cast<std::size_t>(l.size()));
   for (Eigen::Index j = 0; j < l.size(); ++j) {
     Eigen::Index nearest = 0;
-    (l.array() + std::conj(l[j])).abs().minCoeff(&nearest);
+    (l.array() + std::conj(l[j])).abs2().minCoeff(&nearest);
     out[static_cast<std::size_t>(j)] =
         nearest == j ? Complex(0.0, l[j].imag()) : 0.5 * (l[j] - std::conj(l[nearest]));
   }

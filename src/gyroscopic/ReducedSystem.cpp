@@ -26,23 +26,28 @@ std::vector<int> block_indices(Eigen::Index dof, bool out_of_plane) {
   return indices;
 }
 
-// The rows and columns `indices` of a, in that order.
-SparseMatrix block(const SparseMatrix& a, const std::vector<int>& indices) {
-  std::vector<int> position(static_cast<std::size_t>(a.rows()), -1);
-  for (std::size_t k = 0; k < indices.size(); ++k) position[static_cast<std::size_t>(indices[k])] = static_cast<int>(k);
+// The rows `rows` and columns `cols` of a, in that order.
+SparseMatrix block(const SparseMatrix& a, const std::vector<int>& rows, const std::vector<int>& cols) {
+  const auto positions = [&](const std::vector<int>& indices) {
+    std::vector<int> position(static_cast<std::size_t>(a.rows()), -1);
+    for (std::size_t k = 0; k < indices.size(); ++k) position[static_cast<std::size_t>(indices[k])] = static_cast<int>(k);
+    return position;
+  };
+  const std::vector<int> row_position = positions(rows), col_position = positions(cols);
   std::vector<Eigen::Triplet<double>> triplets;
   for (int col = 0; col < a.outerSize(); ++col) {
     for (SparseMatrix::InnerIterator it(a, col); it; ++it) {
-      const int r = position[static_cast<std::size_t>(it.row())];
-      const int c = position[static_cast<std::size_t>(it.col())];
+      const int r = row_position[static_cast<std::size_t>(it.row())];
+      const int c = col_position[static_cast<std::size_t>(it.col())];
       if (r >= 0 && c >= 0) triplets.emplace_back(r, c, it.value());
     }
   }
-  const int n = static_cast<int>(indices.size());
-  SparseMatrix b(n, n);
+  SparseMatrix b(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(cols.size()));
   b.setFromTriplets(triplets.begin(), triplets.end());
   return b;
 }
+
+SparseMatrix block(const SparseMatrix& a, const std::vector<int>& indices) { return block(a, indices, indices); }
 
 // The rows `indices` of a.
 Eigen::MatrixXd rows_of(const Eigen::MatrixXd& a, const std::vector<int>& indices) {
@@ -162,18 +167,15 @@ void embed(const Eigen::MatrixXd& block, const std::vector<int>& indices, Eigen:
   }
 }
 
-Eigen::MatrixXd embedded(const Eigen::MatrixXd& block, const std::vector<int>& indices, Eigen::Index dof) {
-  Eigen::MatrixXd full = Eigen::MatrixXd::Zero(dof, block.cols());
-  embed(block, indices, 0, full);
-  return full;
-}
-
 ReducedSystem reduce_or_throw(const Linearization& lin, const BasisOptions& options) {
   const Eigen::Index dof = lin.stiffness.rows();
   const std::vector<int> in_plane = block_indices(dof, false);
   const std::vector<int> out_of_plane = block_indices(dof, true);
   const SparseMatrix k_in = block(lin.stiffness, in_plane), m_in = block(lin.mass, in_plane);
   const SparseMatrix k_out = block(lin.stiffness, out_of_plane), m_out = block(lin.mass, out_of_plane);
+  // The Coriolis force couples the blocks only (it turns y into z); its blocks within each are zero.
+  const SparseMatrix g_plane_normal = block(lin.gyroscopic, in_plane, out_of_plane);
+  const SparseMatrix g_normal_plane = block(lin.gyroscopic, out_of_plane, in_plane);
 
   ReducedSystem r;
   Eigen::MatrixXd normal_modes = block_modes(k_out, m_out, lin.omega, options).vectors;
@@ -189,9 +191,14 @@ ReducedSystem reduce_or_throw(const Linearization& lin, const BasisOptions& opti
   BlockBasis plane = modal_basis(block_modes(k_in, m_in, lin.omega, options), m_in);
   if (lin.gyroscopic.nonZeros() > 0) {
     // Each block's truncated modes respond to the Coriolis forces of the other block's modes (computed
-    // before either is corrected); the out-of-plane responses stay M-orthogonal to g as well.
-    const Eigen::MatrixXd on_plane = rows_of(lin.gyroscopic * embedded(normal.vectors, out_of_plane, dof), in_plane);
-    const Eigen::MatrixXd on_normal = rows_of(lin.gyroscopic * embedded(plane.vectors, in_plane, dof), out_of_plane);
+    // before either is corrected); the out-of-plane responses stay M-orthogonal to g as well. The in-plane
+    // ones also respond to the Coriolis force of the rotation itself, G g_hat, which enters the amended
+    // stiffness through h = W^T G g_hat: without that response h loses the force's stiff (axial) part and
+    // the window edges move by up to 9e-5 from the full problem's (128 elements; with it, 2e-6).
+    Eigen::MatrixXd on_plane(in_plane.size(), normal.vectors.cols() + (r.symmetry_removed ? 1 : 0));
+    on_plane.leftCols(normal.vectors.cols()) = g_plane_normal * normal.vectors;
+    if (r.symmetry_removed) on_plane.rightCols(1) = g_plane_normal * rows_of(g_hat, out_of_plane);
+    const Eigen::MatrixXd on_normal = g_normal_plane * plane.vectors;
     if (!complete(static_cast<int>(in_plane.size()), options)) {
       plane = concatenated(plane, static_correction(plane.vectors, k_in, m_in, shift(lin.omega), on_plane));
     }
@@ -210,15 +217,23 @@ ReducedSystem reduce_or_throw(const Linearization& lin, const BasisOptions& opti
   embed(normal.vectors, out_of_plane, plane.vectors.cols(), r.basis);
   r.stiffness.resize(r.basis.cols());
   r.stiffness << plane.values, normal.values;
-  // The modes' residuals are small against (K - sigma M)^-1, not in the stiff directions that the static
-  // correction spans: their coupling to it is kept.
-  r.coupled_stiffness = r.basis.transpose() * (lin.stiffness * r.basis);
+  // By blocks, on the columns that are not zero there: K is block diagonal at a planar state, G couples
+  // the blocks only. The modes' residuals are small against (K - sigma M)^-1, not in the stiff directions
+  // that the static correction spans: their coupling to it is kept.
+  const Eigen::Index p = plane.vectors.cols(), n = normal.vectors.cols();
+  r.coupled_stiffness = Eigen::MatrixXd::Zero(p + n, p + n);
+  r.coupled_stiffness.topLeftCorner(p, p) = plane.vectors.transpose() * (k_in * plane.vectors);
+  r.coupled_stiffness.bottomRightCorner(n, n) = normal.vectors.transpose() * (k_out * normal.vectors);
   r.coupled_stiffness = 0.5 * (r.coupled_stiffness + r.coupled_stiffness.transpose()).eval();
   r.coupled_stiffness.diagonal() = r.stiffness;  // the eigen-solver's values (modal_basis)
-  r.gyroscopic = r.basis.transpose() * (lin.gyroscopic * r.basis);
+  r.gyroscopic = Eigen::MatrixXd::Zero(p + n, p + n);
+  r.gyroscopic.topRightCorner(p, n) = plane.vectors.transpose() * (g_plane_normal * normal.vectors);
+  r.gyroscopic.bottomLeftCorner(n, p) = normal.vectors.transpose() * (g_normal_plane * plane.vectors);
   r.gyroscopic = 0.5 * (r.gyroscopic - r.gyroscopic.transpose()).eval();
   if (r.symmetry_removed) {
-    r.coupling = r.basis.transpose() * (lin.gyroscopic * g_hat);
+    // g is out of plane: G g is in plane.
+    r.coupling = Eigen::VectorXd::Zero(p + n);
+    r.coupling.head(p) = plane.vectors.transpose() * (g_plane_normal * rows_of(g_hat, out_of_plane));
     r.symmetry_direction = g_hat;
   }
   r.converged = true;

@@ -24,15 +24,14 @@
 // rest. The in-plane ones are taken as they are, with the eigen-solver's values, and the lowest modes miss
 // the stiff axial ones, which respond quasi-statically to the Coriolis forces of the out-of-plane motion:
 // the static responses to those forces are added (modal truncation augmentation), with their stiffness
-// coupling to the modes kept; likewise the out-of-plane block gets the responses of its truncated modes to
-// the Coriolis forces of the in-plane modes (M-orthogonal to g). What the correction leaves is the dynamic
-// part of the truncated axial modes' response, of relative size lambda^2 / (lowest axial stiffness ~ EA):
-// it limits the projection to about 1e-6 of the full problem at EA = 1e6, whatever the number of modes
-// (measured: 6e-5 at EA = 1e4, 1e-6 at 1e6, 2e-7 at 1e8, on 24 and 64 elements with 15 or 40 modes).
-// Meshes so coarse that the lowest axial modes are among the computed ones (12 elements and 40 modes)
-// agree to 1e-8: the correction then covers only the stiffest axial modes. With Basis::Complete every mode of each block is taken (dense eigen-solvers
-// on the inverted pencil): the full problem in modal coordinates, for small meshes and for testing the
-// projection.
+// coupling to the modes kept, and the response to the Coriolis force of the rotation, G g_hat, which enters
+// through h (without it h loses that force's axial part: eigenvalues 6.5e-7 relative off the full
+// problem's at EA = 1e6, window edges 9e-5); likewise the out-of-plane block gets the responses of its
+// truncated modes to the Coriolis forces of the in-plane modes (M-orthogonal to g). What the correction
+// leaves is the dynamic part of the truncated modes' response: the listed eigenvalues agree with the full
+// problem's to 1e-8 relative at EA = 1e4 to 1e7 (24 elements), a window's edge to 1e-8 (tests/gyroscopic).
+// With Basis::Complete every mode of each block is taken (dense eigen-solvers on the inverted pencil): the
+// full problem in modal coordinates, for small meshes and for testing the projection.
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 #include <string>

@@ -26,8 +26,8 @@ struct StabilityReportSettings {
 // sharply for 64 elements (see README, statics).
 int default_elements(double alpha);
 // The ANCF elements of `stability --3d` (and reproduce's chain in space) without --elements: 128, or 256 above
-// alpha = 100. The flutter windows' edges need the finer mesh: 64 elements leave them up to 4.0e-4 from
-// the converged edges, 128 within 2.5e-5 (README, mesh convergence in space).
+// alpha = 100. The flutter windows' edges need the finer mesh: 64 elements leave them up to 4.1e-4 from
+// the converged edges, 128 within 4e-5 (README, mesh convergence in space).
 int default_elements_in_space(double alpha);
 // The lumped chain's beads without --elements. Not fewer: at mode n's branch point two rotating-frame frequencies
 // omega - W_(n-m) and W_(n+m) - omega of opposite Krein signature nearly coincide (the zeros of J0 are nearly

@@ -180,31 +180,56 @@ double projection_error(const State& state, std::vector<int>* krein_mismatches =
 }
 
 // The projection (16 stiffness modes per block and the static corrections) against every mode: within
-// 3e-6 relative on 12 and 24 elements (measured at most 9.2e-7), with the same Krein signs and verdict.
+// 1e-7 relative on 12 and 24 elements (measured at most 9.8e-10; 9.9e-7 without the static response to G g_hat, below), with the same Krein signs and verdict.
 TEST(GyroscopicSpectrum, ProjectionAgreesWithTheFullProblem) {
+  double worst = 0.0;
   for (int elements : {12, 24}) {
     for (auto [alpha, mode] : {std::pair{5.0, 1}, std::pair{14.6789, 2}, std::pair{20.0, 2}}) {
       std::vector<int> mismatches;
       const double error = projection_error(branch_state(alpha, mode, elements), &mismatches);
-      EXPECT_LT(error, 3e-6) << elements << " elements, alpha " << alpha;
+      worst = std::max(worst, error);
+      EXPECT_LT(error, 1e-7) << elements << " elements, alpha " << alpha;
       EXPECT_TRUE(mismatches.empty()) << elements << " elements, alpha " << alpha;
     }
   }
+  RecordProperty("worst", std::to_string(worst));
+  std::printf("projection against the full problem: worst %.3e\n", worst);
 }
 
-// What the projection leaves is the dynamic response of the truncated axial modes (ReducedSystem.hpp),
-// relative size lambda^2 / EA: a hundred times softer chain, about a hundred times the error (measured
-// 6.5e-7 at EA = 1e6 and 5.7e-5 at EA = 1e4 on 24 elements), and ten times stiffer, less.
-TEST(GyroscopicSpectrum, ProjectionErrorScalesWithTheAxialCompliance) {
-  const double stiff = projection_error(branch_state(20.0, 2, 24, 1e6));
-  const double soft = projection_error(branch_state(20.0, 2, 24, 1e4));
-  const double stiffer = projection_error(branch_state(20.0, 2, 24, 1e7));
-  RecordProperty("error_ea_1e4", std::to_string(soft));
-  RecordProperty("error_ea_1e6", std::to_string(stiff));
-  RecordProperty("error_ea_1e7", std::to_string(stiffer));
-  EXPECT_GT(soft, 30.0 * stiff);
-  EXPECT_LT(soft, 300.0 * stiff);
-  EXPECT_LT(stiffer, stiff);
+// The amended stiffness takes the Coriolis force of the rotation, G g_hat, through h = W^T G g_hat
+// (ReducedSystem.hpp); its stiff (axial) part lies outside the modes and is the static correction's job
+// like the other Coriolis forces. Without that response the projection erred by lambda^2 / EA (6.5e-7 at
+// EA = 1e6, 5.7e-5 at 1e4 on 24 elements, which looked like the dynamic part of the axial modes); with it
+// the error is round-off at every axial stiffness (measured 1.1e-9, 5.8e-10, 8.1e-9 at EA = 1e4, 1e6, 1e7).
+TEST(GyroscopicSpectrum, ProjectionKeepsTheResponseToTheRotationsCoriolisForce) {
+  for (double axial_stiffness : {1e4, 1e6, 1e7}) {
+    const double error = projection_error(branch_state(20.0, 2, 24, axial_stiffness));
+    std::printf("EA %.0e: projection error %.3e\n", axial_stiffness, error);
+    EXPECT_LT(error, 1e-7) << "EA = " << axial_stiffness;
+  }
+}
+
+// The verdict's edge where a window opens, by bisection on the same statics with either spectrum: the
+// projection's edge is the full problem's (mode 2's first window on 24 elements; measured 7e-9 apart,
+// 2.6e-5 before the rotation's Coriolis force had its static response).
+double window_start(int elements, Method method) {
+  GyroscopicOptions options;
+  options.method = method;
+  const auto flutters = [&](double alpha) { return spectrum(branch_state(alpha, 2, elements), options).verdict == Verdict::Flutter; };
+  double stable = 19.385, unstable = 19.392;
+  EXPECT_FALSE(flutters(stable));
+  EXPECT_TRUE(flutters(unstable));
+  while (unstable - stable > 1e-8) {
+    const double mid = 0.5 * (stable + unstable);
+    (flutters(mid) ? unstable : stable) = mid;
+  }
+  return 0.5 * (stable + unstable);
+}
+
+TEST(GyroscopicSpectrum, ProjectionPutsTheWindowEdgeWhereTheFullProblemDoes) {
+  const double projected = window_start(24, Method::Projection), full = window_start(24, Method::Dense);
+  std::printf("mode 2 window start on 24 elements: projection %.9f, full %.9f\n", projected, full);
+  EXPECT_NEAR(projected, full, 1e-6);
 }
 
 // The reduction against the unreduced problem: the companion of M^-1 K and M^-1 G has two eigenvalues
