@@ -72,6 +72,28 @@ TEST(LumpedAgreement, GrowthRateInsideTheModeTwoWindowWithinOnePercent) {
   EXPECT_NEAR(beads.frequency, ancf.frequency, 1e-2 * ancf.frequency);
 }
 
+// The narrowest window, mode 4's second (0.044 wide, growth 8.86e-4 sqrt(g/l)), converges slowest in beads:
+// at its largest growth (alpha 58.706) 1600 beads are 1.26% off the ANCF cable's 128 elements, 3200 beads
+// 0.65% (measured; 1.28% and 0.57% from the command line's statics), while 128 against 256 elements differ
+// by 6.3e-4 relative. The beads' error must fall
+// (by at least a third per doubling) and reach 1% by 3200.
+TEST(LumpedAgreement, GrowthRateInsideTheNarrowestWindowWithinOnePercentOnThreeThousandBeads) {
+  const double alpha = 58.706;
+  const gyroscopic::GyroscopicSpectrum ancf = spectrum(testing::ancf_state(alpha, 4, 128));
+  const gyroscopic::GyroscopicSpectrum ancf_fine = spectrum(testing::ancf_state(alpha, 4, 256));
+  const gyroscopic::GyroscopicSpectrum beads = spectrum(testing::lumped_state<3>(alpha, 4, 1600));
+  const gyroscopic::GyroscopicSpectrum beads_fine = spectrum(testing::lumped_state<3>(alpha, 4, 3200));
+  for (const auto* s : {&ancf, &ancf_fine, &beads, &beads_fine}) ASSERT_EQ(s->verdict, gyroscopic::Verdict::Flutter);
+  const double ancf_change = std::abs(ancf_fine.growth_rate - ancf.growth_rate) / ancf.growth_rate;
+  const double coarse = std::abs(beads.growth_rate - ancf.growth_rate) / ancf.growth_rate;
+  const double fine = std::abs(beads_fine.growth_rate - ancf.growth_rate) / ancf.growth_rate;
+  std::printf("mode 4, alpha 58.706: growth ANCF 128 %.6e, 256 %.6e; beads 1600 %.6e (%.2f%%), 3200 %.6e (%.2f%%)\n",
+              ancf.growth_rate, ancf_fine.growth_rate, beads.growth_rate, 100 * coarse, beads_fine.growth_rate, 100 * fine);
+  EXPECT_LT(ancf_change, 2e-3);
+  EXPECT_LT(fine, 1e-2);
+  EXPECT_LT(fine, 2.0 / 3.0 * coarse);
+}
+
 // alpha where the verdict changes between a and b (flutter at exactly one of them), to `tolerance`.
 template <class StateAt>
 double verdict_edge(const StateAt& state_at, double a, double b, double tolerance) {
