@@ -47,8 +47,8 @@ Verdict verdict_at(double alpha, int mode, const ancf::AnalysisOptions& analysis
 // Mode 2 has one flutter window below alpha = 60 on the default mesh, mode 3 two (the lumped cross-check
 // has mode 2 [19.388, 20.865] and mode 3 [51.917, 55.953] on 400 beads; the narrower one of mode 3 near
 // alpha 30 is found here). Each edge is checked by direct states (analyze_state, with its own statics)
-// 1e-4 outside and inside it: the sweep brackets it to 1e-4, so the midpoint it reports is within 5e-5 and
-// the checks have a margin of 5e-5.
+// 3e-5 outside and inside it: the sweep brackets it to 2e-5, so the midpoint it reports is within 1e-5 and
+// the checks have a margin of 2e-5 for the direct states' own statics.
 TEST(GyroscopicSweep, FlutterWindowEdgesAreVerifiedByDirectStates) {
   const GyroscopicSweepOptions o = sweep_of({2, 3}, 60.0);
   const GyroscopicSweep s = run(o);
@@ -59,13 +59,13 @@ TEST(GyroscopicSweep, FlutterWindowEdgesAreVerifiedByDirectStates) {
     EXPECT_EQ(b.status, BranchStatus::Converged) << b.mode;
     for (const FlutterWindow& w : b.windows) {
       EXPECT_FALSE(w.open_start || w.open_end);
-      EXPECT_EQ(verdict_at(w.alpha_start - 1e-4, b.mode, o.analysis), Verdict::Stable) << b.mode;
-      EXPECT_EQ(verdict_at(w.alpha_start + 1e-4, b.mode, o.analysis), Verdict::Flutter) << b.mode;
-      EXPECT_EQ(verdict_at(w.alpha_end - 1e-4, b.mode, o.analysis), Verdict::Flutter) << b.mode;
-      EXPECT_EQ(verdict_at(w.alpha_end + 1e-4, b.mode, o.analysis), Verdict::Stable) << b.mode;
-      // The growth at the maximum is that of a direct state there, to the projection's accuracy in the
-      // eigenvalue, 3e-6 |lambda| (ProjectionAgreesWithTheFullProblem; measured up to 1e-6 |lambda|, in the
-      // narrow window of mode 3, where the growth is 0.6% of |lambda|), and larger than 0.01 to either side.
+      EXPECT_EQ(verdict_at(w.alpha_start - 3e-5, b.mode, o.analysis), Verdict::Stable) << b.mode;
+      EXPECT_EQ(verdict_at(w.alpha_start + 3e-5, b.mode, o.analysis), Verdict::Flutter) << b.mode;
+      EXPECT_EQ(verdict_at(w.alpha_end - 3e-5, b.mode, o.analysis), Verdict::Flutter) << b.mode;
+      EXPECT_EQ(verdict_at(w.alpha_end + 3e-5, b.mode, o.analysis), Verdict::Stable) << b.mode;
+      // The growth at the maximum is that of a direct state there to 3e-6 |lambda| (the direct state's own
+      // statics; the growth is 0.6% of |lambda| in the narrow window of mode 3), and larger than 0.01 to
+      // either side.
       const GyroscopicState peak = analyze_state(o.analysis, w.alpha_at_max, b.mode, {});
       EXPECT_NEAR(peak.spectrum.growth_rate, w.max_growth, 3e-6 * w.frequency);
       EXPECT_NEAR(peak.spectrum.frequency, w.frequency, 3e-6 * w.frequency);
@@ -81,7 +81,7 @@ TEST(GyroscopicSweep, FlutterWindowEdgesAreVerifiedByDirectStates) {
 }
 
 // The one window of `mode` below alpha_max, found at `coarse_step` (no sample in it) by refining where the
-// Krein-opposite frequencies cross, with the edges of the default step's sweep to 1e-4; that window.
+// Krein-opposite frequencies cross, with the edges of the default step's sweep to 4e-5; that window.
 FlutterWindow expect_refinement_finds_the_window(int mode, double alpha_max, double coarse_step) {
   GyroscopicSweepOptions fine = sweep_of({mode}, alpha_max);
   GyroscopicSweepOptions coarse = fine;
@@ -91,11 +91,10 @@ FlutterWindow expect_refinement_finds_the_window(int mode, double alpha_max, dou
   EXPECT_EQ(c.branches[0].windows.size(), 1u);
   if (f.branches[0].windows.size() != 1 || c.branches[0].windows.size() != 1) return {};
   EXPECT_GT(c.branches[0].refined_states, 0);
-  // Each sweep reports the midpoint of a bracket of 1e-4, within 5e-5 of where its verdicts change, and
-  // where they change moves by up to the 5e-5 that FlutterWindowEdgesAreVerifiedByDirectStates allows a
-  // direct state: each state's statics start from other neighbours, and the stiff axial part turns their
-  // round-off into eigenvalue changes of order 1e-5 (mode 4's window end: 1.04e-4 apart measured).
-  constexpr double kAgreement = 1.5e-4;
+  // Each sweep reports the midpoint of a bracket of 2e-5, within 1e-5 of where its verdicts change, and
+  // where they change moves by up to the 2e-5 that FlutterWindowEdgesAreVerifiedByDirectStates allows a
+  // direct state (each state's statics start from other neighbours).
+  constexpr double kAgreement = 4e-5;
   EXPECT_NEAR(c.branches[0].windows[0].alpha_start, f.branches[0].windows[0].alpha_start, kAgreement);
   EXPECT_NEAR(c.branches[0].windows[0].alpha_end, f.branches[0].windows[0].alpha_end, kAgreement);
   return f.branches[0].windows[0];
@@ -143,9 +142,9 @@ TEST(GyroscopicSweep, TheBranchStartsAtTheModelsOwnBranchPoint) {
 }
 
 // The default lumped chain's sweep of modes 4 and 5 to alpha = 60 converges at every state and finds the
-// ANCF cable's windows at least 0.01 wide, edges within issue 12's 1e-2 (measured up to 2.8e-4 on 1600
-// beads, 3.3e-3 on 800), the growth in mode 4's first window within 1% (measured 0.05%; not in its second,
-// where the growth next to the edges is round-off: README). On 400 beads the chain's mode 5 starts in a
+// ANCF cable's windows at least 0.01 wide (64 elements), edges within issue 12's 1e-2 (measured up to
+// 3.8e-4 on 1600 beads), the growth in mode 4's first window within 1% (measured 0.046%; not in its second,
+// which converges slowest in beads: 0.75% here, 1.3% against 128 elements, tests/lumped). On 400 beads the chain's mode 5 starts in a
 // window [55.738, 55.822] that 800 and 1600 beads and the ANCF cable do not have (tests/lumped).
 TEST(GyroscopicSweep, TheLumpedChainFindsTheAncfWindowsOfModesFourAndFive) {
   const auto wide = [](const GyroscopicSweep& s) {
