@@ -1,5 +1,8 @@
 #include "gyroscopic/GyroscopicState.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "ancf/StabilitySweep.hpp"
 #include "common/Errors.hpp"
 #include "common/Format.hpp"
@@ -37,8 +40,22 @@ GyroscopicState& analyze_on(GyroscopicState& state, const ancf::AnalysisOptions&
   state.spectrum = gyroscopic_spectrum(model, state.q, options);
   if (!state.spectrum.converged()) return failed(state, StateFailure::Spectrum, state.spectrum.detail);
   state.status = Status::Converged;
-  state.warnings = mesh_warnings(state.mode, alpha, state.spectrum, state.planar);
+  state.warnings = mesh_warnings(state.mode, alpha, state.spectrum, state.planar,
+                                 frequency_pairs_reversed(in_space, state.mode, state.model));
   return state;
+}
+
+// The hanging chain's lowest `count` frequencies W_k^h (sqrt(g/l)) on the family's planar model.
+template <class Family>
+std::vector<double> hanging_frequencies(const ancf::AnalysisOptions& analysis, int count) {
+  ancf::AnalysisOptions hanging = analysis;
+  hanging.stability.eigenvalues = std::max(hanging.stability.eigenvalues, count);
+  const auto model = make_family_model<typename Family::Planar>(0.0, hanging);
+  const ancf::ModalResult modes = ancf::analyze_vertical(model, hanging).modal;
+  if (static_cast<int>(modes.eigenvalues.size()) < count) throw ConvergenceError("the hanging chain's spectrum is short");
+  std::vector<double> w;
+  for (int k = 0; k < count; ++k) w.push_back(std::sqrt(std::max(modes.eigenvalues[static_cast<std::size_t>(k)], 0.0)));
+  return w;
 }
 
 }  // namespace
@@ -47,13 +64,33 @@ int continuum_negative_count(int mode, double alpha) {
   return mode > 0 ? mode - 1 : shooting::ContinuumReference().modes_at(alpha);
 }
 
+bool frequency_pairs_reversed(const ancf::AnalysisOptions& analysis, int mode, lumped::ModelKind model) {
+  if (mode < 2) return false;
+  std::vector<double> discrete;
+  try {
+    discrete = with_model_family(model, [&](auto family) { return hanging_frequencies<decltype(family)>(analysis, 2 * mode - 1); });
+  } catch (const ConvergenceError&) {
+    return true;  // the order cannot be checked: warned as if reversed rather than passed silently
+  }
+  const shooting::ContinuumReference continuum;
+  const auto w = [&](int k) { return std::sqrt(continuum.critical_alpha(k)); };  // alpha_k = W_k^2
+  const auto wh = [&](int k) { return discrete[static_cast<std::size_t>(k - 1)]; };
+  for (int m = 1; m < mode; ++m) {
+    const double d = w(mode + m) + w(mode - m) - 2.0 * w(mode);
+    const double dh = wh(mode + m) + wh(mode - m) - 2.0 * wh(mode);
+    if ((d > 0.0) != (dh > 0.0)) return true;
+  }
+  return false;
+}
+
 std::vector<StateWarning> mesh_warnings(int mode, double alpha, const GyroscopicSpectrum& spectrum,
-                                        const ancf::EquilibriumStability& planar) {
+                                        const ancf::EquilibriumStability& planar, bool pairs_reversed) {
   const int expected = continuum_negative_count(mode, alpha);
   std::vector<StateWarning> out;
   if (spectrum.negative_out_of_plane != expected) out.push_back(StateWarning::OutOfPlaneCountMismatch);
   if (spectrum.negative_in_plane != expected) out.push_back(StateWarning::InPlaneCountMismatch);
   if (planar.locking_suspected) out.push_back(StateWarning::PlanarLocking);
+  if (pairs_reversed) out.push_back(StateWarning::FrequencyPairReversed);
   return out;
 }
 

@@ -29,10 +29,17 @@ enum class StateFailure {
 // (z has no axial stiffness to hide it) and shows as extra negative out-of-plane directions, a false
 // divergence. The continuum has exactly n - 1 in each block for mode n (Sturm-Liouville), and for the
 // vertical state as many as there are branches below alpha.
+//
+// At mode n's branch point (omega = W_n) the rotating-frame frequencies omega - W_(n-m) and W_(n+m) - omega,
+// of opposite Krein signature, nearly coincide: d = W_(n+m) + W_(n-m) - 2 W_n > 0 is 3.8e-4 sqrt(g/l) for
+// n = 5, m = 1. A discretization whose hanging-chain frequencies W_k^h reverse that order (the lumped chain
+// on 400 beads: it lowers the high W_k at second order in 1/N) makes the pair cross on the bent branch, and
+// crossing they collide: a flutter window next to alpha_n that the continuum does not have.
 enum class StateWarning {
   OutOfPlaneCountMismatch,  // negative_out_of_plane differs from the continuum's count
   InPlaneCountMismatch,     // negative_in_plane differs from it
   PlanarLocking,            // the planar statics flagged locking (ancf::EquilibriumStability)
+  FrequencyPairReversed,    // some pair m = 1..n-1 of the discretization has d^h of the other sign than d
 };
 
 struct GyroscopicState {
@@ -54,9 +61,14 @@ struct GyroscopicState {
 // The continuum's negative stiffness count in each block: n - 1 for mode n, the number of branches born
 // below alpha for the vertical state (mode 0).
 int continuum_negative_count(int mode, double alpha);
-// The warnings of a converged state of `mode` at alpha.
+// Whether the discretization `model` on the mesh of `analysis` reverses a frequency pair of `mode` at its
+// branch point (StateWarning::FrequencyPairReversed), from its hanging chain's frequencies (the planar
+// vertical state at alpha = 0; true as well when that spectrum fails). Always false for modes 0 and 1,
+// which have no such pair.
+bool frequency_pairs_reversed(const ancf::AnalysisOptions& analysis, int mode, lumped::ModelKind model);
+// The warnings of a converged state of `mode` at alpha; pairs_reversed from frequency_pairs_reversed.
 std::vector<StateWarning> mesh_warnings(int mode, double alpha, const GyroscopicSpectrum& spectrum,
-                                        const ancf::EquilibriumStability& planar);
+                                        const ancf::EquilibriumStability& planar, bool pairs_reversed);
 
 // The state of `mode` at alpha on the mesh of `analysis` (elements, stiffnesses, statics options) of the
 // discretization `model` with the spectrum of `options`. Failures are in the result; throws InputError for

@@ -87,7 +87,10 @@ class BranchSweep {
 
  public:
   BranchSweep(int mode, const GyroscopicSweepOptions& options)
-      : mode_(mode), options_(options), solver_(options.analysis.shooting) {
+      : mode_(mode),
+        options_(options),
+        solver_(options.analysis.shooting),
+        pairs_reversed_(frequency_pairs_reversed(options.analysis, mode, options.model)) {
     branch_.mode = mode;
   }
 
@@ -158,7 +161,7 @@ class BranchSweep {
       branch_.failures.push_back({p.alpha, StateFailure::Spectrum, entry.sample.spectrum.detail});
       return std::nullopt;
     }
-    entry.sample.warnings = mesh_warnings(mode_, p.alpha, entry.sample.spectrum, p);
+    entry.sample.warnings = mesh_warnings(mode_, p.alpha, entry.sample.spectrum, p, pairs_reversed_);
     entries_.insert_or_assign(p.alpha, std::move(entry));
     return p.alpha;
   }
@@ -343,6 +346,7 @@ class BranchSweep {
   int mode_;
   const GyroscopicSweepOptions& options_;
   shooting::ShootingSolver solver_;
+  bool pairs_reversed_;  // frequency_pairs_reversed: the same for every state of the branch
   std::unique_ptr<Planar> planar_;
   std::unique_ptr<Spatial> spatial_;
   std::map<double, Entry> entries_;

@@ -176,6 +176,14 @@ std::vector<std::string> gyroscopic_warnings(const gyroscopic::GyroscopicState& 
   const int continuum = gyroscopic::continuum_negative_count(p.mode, p.alpha);
   for (const gyroscopic::StateWarning w : p.warnings) {
     if (w == gyroscopic::StateWarning::PlanarLocking) continue;
+    if (w == gyroscopic::StateWarning::FrequencyPairReversed) {
+      warnings.push_back("this discretization puts a pair of mode " + std::to_string(p.mode) +
+                         "'s rotating-frame frequencies at its branch point, omega - W_(n-m) and W_(n+m) - omega "
+                         "(opposite Krein signature), in the reverse of the continuum's order: next to the branch "
+                         "point the pair may collide, a flutter window the continuum does not have; use more "
+                         "--elements");
+      continue;
+    }
     const bool out = w == gyroscopic::StateWarning::OutOfPlaneCountMismatch;
     warnings.push_back(std::string(out ? "out-of-plane" : "in-plane") + " negative stiffness count " +
                        std::to_string(out ? s.negative_out_of_plane : s.negative_in_plane) + " differs from the " +

@@ -180,16 +180,56 @@ std::string branch_table(const gyroscopic::GyroscopicSweep& sweep) {
   return s.str();
 }
 
+// A sample's flag in stability3d.csv, and what it means for report.md.
+const char* flag_name(gyroscopic::StateWarning w) {
+  switch (w) {
+    case gyroscopic::StateWarning::OutOfPlaneCountMismatch: return "out_of_plane_count";
+    case gyroscopic::StateWarning::InPlaneCountMismatch: return "in_plane_count";
+    case gyroscopic::StateWarning::FrequencyPairReversed: return "frequency_pair_order";
+    case gyroscopic::StateWarning::PlanarLocking: return "locking";
+  }
+  return "locking";  // unreachable: every enumerator is handled above
+}
+
+const char* flag_meaning(gyroscopic::StateWarning w) {
+  switch (w) {
+    case gyroscopic::StateWarning::OutOfPlaneCountMismatch:
+      return "the out-of-plane negative stiffness count differs from the continuum's (a coarse mesh's false divergence)";
+    case gyroscopic::StateWarning::InPlaneCountMismatch: return "the in-plane negative stiffness count differs from the continuum's";
+    case gyroscopic::StateWarning::FrequencyPairReversed:
+      return "the discretization reverses a pair of the mode's rotating-frame frequencies at its branch point: a "
+             "flutter window next to the branch point may be false";
+    case gyroscopic::StateWarning::PlanarLocking: return "the planar statics suspect locking";
+  }
+  return "";  // unreachable: every enumerator is handled above
+}
+
 // The mesh flags of a sample, ';'-separated (empty when none).
 std::string flags(const std::vector<gyroscopic::StateWarning>& warnings) {
   std::string f;
   for (const gyroscopic::StateWarning w : warnings) {
-    f += f.empty() ? "" : ";";
-    f += w == gyroscopic::StateWarning::OutOfPlaneCountMismatch ? "out_of_plane_count"
-         : w == gyroscopic::StateWarning::InPlaneCountMismatch  ? "in_plane_count"
-                                                                : "locking";
+    if (!f.empty()) f += ';';
+    f += flag_name(w);
   }
   return f;
+}
+
+// Per branch and flag, how many samples carry it (empty when none does).
+std::string flags_table(const gyroscopic::GyroscopicSweep& sweep) {
+  std::ostringstream s;
+  for (const auto& b : sweep.branches) {
+    std::map<gyroscopic::StateWarning, int> count;
+    for (const auto& p : b.samples) {
+      for (const gyroscopic::StateWarning w : p.warnings) ++count[w];
+    }
+    for (const auto& [w, n] : count) {
+      s << "| " << branch_name(b.mode) << " | `" << flag_name(w) << "` | " << n << " of " << b.samples.size() << " | "
+        << flag_meaning(w) << " |\n";
+    }
+  }
+  if (s.str().empty()) return "";
+  return "\nFlagged states (the `flags` column of stability3d.csv; more --elements remove them):\n\n"
+         "| branch | flag | samples | meaning |\n|---|---|---|---|\n" + s.str();
 }
 
 // One row of stability3d.csv.
@@ -325,7 +365,7 @@ std::string spatial_report(const gyroscopic::GyroscopicSweep& sweep, const gyros
   }
   s << "## Flutter windows\n\nEdges located to " << format_number(options.edge_tolerance, 3)
     << " in alpha; every window at least " << format_number(options.narrowest_window, 3) << " wide is found.\n\n"
-    << flutter_windows_markdown(sweep) << "\n## Branches\n\n" << branch_table(sweep) << failures_table(sweep);
+    << flutter_windows_markdown(sweep) << "\n## Branches\n\n" << branch_table(sweep) << flags_table(sweep) << failures_table(sweep);
   return s.str();
 }
 

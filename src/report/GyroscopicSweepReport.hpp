@@ -18,7 +18,8 @@ inline constexpr int kSweepFrequencies = 8;
 // unstable_count,im_1,krein_1,...,im_8,krein_8,flags: the imaginary parts of the 8 listed eigenvalues of smallest
 // modulus (sqrt(g/l)) with their Krein signs (0 off the axis); empty fields where fewer are listed, and an
 // empty flutter_frequency unless the verdict is flutter; flags: out_of_plane_count, in_plane_count (a negative
-// count other than the continuum's: a coarse mesh) or locking, ';'-separated.
+// count other than the continuum's: a coarse mesh), frequency_pair_order (StateWarning::FrequencyPairReversed)
+// or locking, ';'-separated.
 std::string stability3d_csv(const gyroscopic::GyroscopicSweep& sweep);
 // mode,alpha_start,alpha_end,max_growth,alpha_at_max,frequency
 std::string flutter_windows_csv(const gyroscopic::GyroscopicSweep& sweep);

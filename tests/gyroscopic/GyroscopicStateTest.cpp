@@ -178,6 +178,34 @@ TEST(GyroscopicState, CoarseMeshFalseDivergenceIsFlagged) {
   EXPECT_EQ(continuum_negative_count(0, 10.0), 2);  // alpha_1 = 1.45, alpha_2 = 7.62 below 10
 }
 
+// The pair order at the branch points (StateWarning::FrequencyPairReversed): the lumped chain on 400 beads
+// reverses every pair of mode 5 and gives it a false flutter window next to alpha_5 (tests/lumped; alpha
+// 55.78: flutter, growth 1.1e-3), which is now flagged; 1600 beads keep every pair of modes 2-5 in the
+// continuum's order, and so does the ANCF cable on 16 and 128 elements (its W_k^h converge from above).
+TEST(GyroscopicState, AReversedFrequencyPairIsFlagged) {
+  using lumped::ModelKind;
+  ancf::AnalysisOptions beads;
+  beads.elements = 400;
+  EXPECT_TRUE(frequency_pairs_reversed(beads, 5, ModelKind::Lumped));
+  const GyroscopicState false_window = analyze_state(beads, 55.78, 5, {}, ModelKind::Lumped);
+  ASSERT_TRUE(false_window.converged()) << false_window.detail;
+  EXPECT_EQ(false_window.spectrum.verdict, Verdict::Flutter);
+  EXPECT_TRUE(has(false_window.warnings, StateWarning::FrequencyPairReversed));
+  beads.elements = 1600;
+  const GyroscopicState kept = analyze_state(beads, 55.78, 5, {}, ModelKind::Lumped);
+  ASSERT_TRUE(kept.converged()) << kept.detail;
+  EXPECT_EQ(kept.spectrum.verdict, Verdict::Stable);
+  EXPECT_FALSE(has(kept.warnings, StateWarning::FrequencyPairReversed));
+  for (int mode = 0; mode <= 5; ++mode) {
+    EXPECT_FALSE(frequency_pairs_reversed(beads, mode, ModelKind::Lumped)) << mode;
+    for (int elements : {16, 128}) {
+      ancf::AnalysisOptions cable;
+      cable.elements = elements;
+      EXPECT_FALSE(frequency_pairs_reversed(cable, mode, ModelKind::Ancf)) << mode << " " << elements;
+    }
+  }
+}
+
 // A state whose default mesh is too coarse for its shape (mode 10 at alpha 1e3: 1.9 rad per element on
 // 256 elements, where the planar statics fail) is solved, with refine_mesh_for_shape, on the mesh that
 // follows it, planar statics and spectrum alike: the continuum's 9 negative directions in each block, and
