@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <cmath>
 #include <complex>
@@ -264,27 +263,26 @@ TEST(GyroscopicSpectrum, SymmetryRemovalKeepsEveryOtherEigenvalue) {
   }
 }
 
-// Findings, not checks: the verdict of modes 2 and 3 on the default mesh at the paper's cases and beyond.
-TEST(GyroscopicSpectrum, FindingsForModesTwoAndThree) {
-  for (auto [alpha, mode] : {std::pair{10.0, 2}, std::pair{14.6789, 2}, std::pair{20.0, 2}, std::pair{30.0, 2},
-                             std::pair{25.0, 3}, std::pair{40.7747, 3}, std::pair{50.0, 3}, std::pair{60.0, 3}}) {
-    const GyroscopicSpectrum s = spectrum(branch_state(alpha, mode, 64));
-    std::printf("finding: mode %d alpha %.4f: verdict %d, max Re %.6e, frequency %.6f, unstable %d, negative %d/%d\n",
-                mode, alpha, static_cast<int>(s.verdict), s.max_real_part, s.frequency, s.unstable_count,
-                s.negative_in_plane, s.negative_out_of_plane);
+// The verdicts of modes 2 and 3 at the paper's cases and beyond, against the window map (mode 2 flutters on
+// [19.388, 20.865], mode 3 on [30.092, 30.699] and [51.917, 55.953]; the lumped chain finds the same windows,
+// tests/lumped): the paper's two forms, unstable in the plane, are stable in space; each state has the
+// continuum's n - 1 negative directions in each block.
+TEST(GyroscopicSpectrum, VerdictsOfModesTwoAndThreeFollowTheWindowMap) {
+  struct Case {
+    double alpha;
+    int mode;
+    Verdict verdict;
+  };
+  for (const Case c : {Case{10.0, 2, Verdict::Stable}, Case{14.6789, 2, Verdict::Stable}, Case{20.0, 2, Verdict::Flutter},
+                       Case{30.0, 2, Verdict::Stable}, Case{25.0, 3, Verdict::Stable}, Case{30.4, 3, Verdict::Flutter},
+                       Case{40.7747, 3, Verdict::Stable}, Case{50.0, 3, Verdict::Stable}, Case{53.9, 3, Verdict::Flutter},
+                       Case{60.0, 3, Verdict::Stable}}) {
+    const GyroscopicSpectrum s = spectrum(branch_state(c.alpha, c.mode, 64));
+    EXPECT_EQ(s.verdict, c.verdict) << c.mode << " " << c.alpha;
+    EXPECT_EQ(s.negative_in_plane, c.mode - 1) << c.mode << " " << c.alpha;
+    EXPECT_EQ(s.negative_out_of_plane, c.mode - 1) << c.mode << " " << c.alpha;
+    EXPECT_EQ(s.unstable_count, c.verdict == Verdict::Flutter ? 2 : 0) << c.mode << " " << c.alpha;
   }
-}
-
-// The paper's third form on the default mesh: one state well under a second (measured, not asserted).
-TEST(GyroscopicSpectrum, ModeThreeOnSixtyFourElementsTakesMilliseconds) {
-  const State state = branch_state(40.7747, 3, 64);
-  const auto start = std::chrono::steady_clock::now();
-  const GyroscopicSpectrum s = spectrum(state);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  RecordProperty("seconds", std::to_string(seconds));
-  std::printf("mode 3, alpha 40.7747, 64 elements: %.4f s, verdict %d, max Re %.3e, basis %d\n", seconds,
-              static_cast<int>(s.verdict), s.max_real_part, s.basis_size);
-  EXPECT_TRUE(s.converged());
 }
 
 }  // namespace
