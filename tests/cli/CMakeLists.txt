@@ -31,8 +31,9 @@ if(NOT HELICOSEIR_SANITIZE)
 endif()
 
 # stability --3d: hostile input, the verdicts of issue 12, the vertical state against the zeros of J0.
+# 51 s in a release build; AddressSanitizer runs it about ten times slower.
 add_test(NAME cli.stability3d COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/stability3d_test.sh $<TARGET_FILE:helicoseir>)
-set_tests_properties(cli.stability3d PROPERTIES TIMEOUT 600)
+set_tests_properties(cli.stability3d PROPERTIES TIMEOUT 1200)
 
 # The "wrote" line of every command against its folder, with and without figures; report.md links.
 add_test(NAME cli.written_files COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/written_test.sh $<TARGET_FILE:helicoseir>)

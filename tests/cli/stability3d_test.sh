@@ -164,15 +164,11 @@ expect "lumped sweep: mode 2's window as the ANCF cable's" awk -F, '
                !off(growth[2] / growth[1], 1, 1e-2)) }' "$work/s1/flutter_windows.csv" "$work/lumped/flutter_windows.csv"
 expect "lumped sweep report names the beads" grep -qF "1600 beads (lumped chain)" "$work/lumped/report.md"
 # 400 beads reverse mode 5's frequency pairs at its branch point and flutter where the continuum is stable
-# (alpha 55.78): the verdict comes with the warning, in the JSON and in the sweep's flags; 1600 beads do not.
+# (alpha 55.78): the verdict comes with the warning; 1600 beads do not (the sweep's flags: tests/report).
 json --alpha 55.78 --mode 5 --model lumped --elements 400 >"$work/reversed.json"
 expect "400 beads: the reversed pair is warned" holds '.verdict == "flutter" and any(.warnings[]; test("reverse of the continuum.s order"))' "$work/reversed.json"
 json --alpha 55.78 --mode 5 --model lumped >"$work/kept.json"
 expect "1600 beads: no pair warning" holds '.verdict == "stable" and all(.warnings[]; test("reverse") | not)' "$work/kept.json"
-"$bin" stability --3d --modes 5 --alpha-max 56 --model lumped --elements 400 --quiet --no-figures --out "$work/reversed" >/dev/null 2>&1
-expect "400 beads: the sweep flags mode 5's states" awk -F, 'FNR == 1 { for (i = 1; i <= NF; i++) if ($i == "flags") c = i; next }
-  $1 == 5 { n++; if ($c ~ /frequency_pair_order/) f++ } END { exit !(n > 0 && f == n) }' "$work/reversed/stability3d.csv"
-expect "400 beads: the sweep report names the flag" grep -qE '^\| mode 5 \| `frequency_pair_order` \| ([0-9]+) of \1 \|' "$work/reversed/report.md"
 
 # A coarse mesh ends (a 16-element sweep of modes 1-5 was reported to hang; measured: 19 s on one thread to
 # alpha 60, 43 s to alpha 200): within 120 s, exit 3 naming the states whose statics fail. The state next

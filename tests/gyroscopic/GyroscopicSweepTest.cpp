@@ -1,6 +1,7 @@
 // The sweep along the branches and its flutter windows, each edge and maximum checked by direct states.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -169,6 +170,26 @@ TEST(GyroscopicSweep, TheLumpedChainFindsTheAncfWindowsOfModesFourAndFive) {
     EXPECT_NEAR(lumped[k].alpha_end, ancf[k].alpha_end, 1e-2) << k;
   }
   EXPECT_NEAR(lumped[0].max_growth, ancf[0].max_growth, 1e-2 * ancf[0].max_growth);
+  for (const GyroscopicBranch& b : beads.branches) {
+    for (const GyroscopicSample& p : b.samples) {
+      EXPECT_EQ(std::count(p.warnings.begin(), p.warnings.end(), StateWarning::FrequencyPairReversed), 0) << b.mode;
+    }
+  }
+}
+
+// 400 beads reverse mode 5's frequency pairs at its branch point (GyroscopicState.hpp): every sample of the
+// branch carries the flag, the false window next to alpha_5 among them.
+TEST(GyroscopicSweep, EverySampleOfAModeWithAReversedPairIsFlagged) {
+  GyroscopicSweepOptions o = sweep_of({5}, 55.9);
+  o.model = lumped::ModelKind::Lumped;
+  o.analysis.elements = 400;
+  const GyroscopicSweep s = run(o);
+  ASSERT_EQ(s.branches.size(), 1u);
+  ASSERT_FALSE(s.branches[0].samples.empty());
+  EXPECT_FALSE(s.branches[0].windows.empty());
+  for (const GyroscopicSample& p : s.branches[0].samples) {
+    EXPECT_EQ(std::count(p.warnings.begin(), p.warnings.end(), StateWarning::FrequencyPairReversed), 1) << p.alpha;
+  }
 }
 
 bool same_samples(const GyroscopicBranch& x, const GyroscopicBranch& y) {

@@ -282,6 +282,28 @@ TEST(GyroscopicSweepReport, TablesHaveFixedColumns) {
   EXPECT_EQ(rows[0].back(), "flags");
 }
 
+// A sample's flags in stability3d.csv, ';'-separated in the order of its warnings, and report.md's table of
+// the flagged states per branch and flag (none: no table).
+TEST(GyroscopicSweepReport, FlagsNameEachWarningAndTheReportCountsThem) {
+  using gyroscopic::StateWarning;
+  gyroscopic::GyroscopicSweep sweep = window_sweep();
+  EXPECT_EQ(spatial_report(sweep, {}, false).find("Flagged states"), std::string::npos);
+  auto& samples = sweep.branches[0].samples;
+  samples[0].warnings = {StateWarning::FrequencyPairReversed};
+  samples[1].warnings = {StateWarning::OutOfPlaneCountMismatch, StateWarning::FrequencyPairReversed};
+  samples[2].warnings = {StateWarning::InPlaneCountMismatch, StateWarning::PlanarLocking};
+  const auto rows = text_rows(stability3d_csv(sweep));
+  ASSERT_EQ(rows.size(), 5u);
+  EXPECT_EQ(rows[1].back(), "frequency_pair_order");
+  EXPECT_EQ(rows[2].back(), "out_of_plane_count;frequency_pair_order");
+  EXPECT_EQ(rows[3].back(), "in_plane_count;locking");
+  EXPECT_EQ(rows[4].back(), "");
+  const std::string report = spatial_report(sweep, {}, false);
+  EXPECT_NE(report.find("| mode 2 | `frequency_pair_order` | 2 of 4 | the discretization reverses a pair"), std::string::npos);
+  EXPECT_NE(report.find("| mode 2 | `out_of_plane_count` | 1 of 4 |"), std::string::npos);
+  EXPECT_NE(report.find("| mode 2 | `locking` | 1 of 4 |"), std::string::npos);
+}
+
 // The diagram changes style exactly at the window edges: a stable run to 19.388, a flutter run from there to
 // 20.865, a stable run after, each sharing its end points; the edges are marked at interpolated y_free.
 TEST(GyroscopicSweepReport, DiagramRunsSwitchAtTheWindowEdges) {
