@@ -171,13 +171,14 @@ json --alpha 55.78 --mode 5 --model lumped >"$work/kept.json"
 expect "1600 beads: no pair warning" holds '.verdict == "stable" and all(.warnings[]; test("reverse") | not)' "$work/kept.json"
 
 # A coarse mesh ends (a 16-element sweep of modes 1-5 was reported to hang; measured: 19 s on one thread to
-# alpha 60, 43 s to alpha 200): within 120 s, exit 3 naming the states whose statics fail. The state next
+# alpha 60, 43 s to alpha 200; 7 s on two threads since the Krein-gap refinement, over 120 s under
+# AddressSanitizer beside other tests): within 600 s, exit 3 naming the states whose statics fail. The state next
 # to the branch point lies above the mesh's own alpha_5^h = 55.7391 and converges; the first two uniform
 # samples, at 55.97 and 56.21, fail: the amplitude-constrained Newton from the onset start is sensitive
 # there to the last bits of the start's scaling (the continuum radius or the start's own, equal to 1e-12,
 # reach 55.97 or not), and so does a refinement state between them and the branch point (55.7659), for which
 # the statics no longer return a neighbour's shape unchanged (StaticSolver.cpp, forced_step).
-limit=120 check "16-element sweep of modes 1-5 ends" 3 "did not converge \(mode 5 at alpha 55\.7659 55\.9701 56\.2072\)" -- \
+limit=600 check "16-element sweep of modes 1-5 ends" 3 "did not converge \(mode 5 at alpha 55\.7659 55\.9701 56\.2072\)" -- \
   stability --3d --modes 1-5 --alpha-max 60 --elements 16 --quiet --no-figures --out "$work/coarse"
 
 # Near the branch points (1e-9 to 1e-3 relative above alpha_n, modes 1-3, both models): a verdict with the
